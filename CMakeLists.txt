@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(hvisim VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Discrete-element simulator of hypervelocity impact")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HVISIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+# Warnings for our own targets only.
+add_library(hvisim_warnings INTERFACE)
+target_compile_options(hvisim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion)
+
+# One library per module; the hvisim executable is a thin CLI on top.
+add_subdirectory(src/core)
+add_subdirectory(src/materials)
+add_subdirectory(src/scenario)
+add_subdirectory(src/geometry)
+add_subdirectory(src/dem)
+add_subdirectory(src/io)
+add_subdirectory(src/app)
+
+if(HVISIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

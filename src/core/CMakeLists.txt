@@ -1,0 +1,3 @@
+add_library(hvisim_core units.cpp)
+target_include_directories(hvisim_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hvisim_core PRIVATE hvisim_warnings)

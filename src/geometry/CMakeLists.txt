@@ -1,0 +1,1 @@
+add_library(hvisim_geometry INTERFACE)

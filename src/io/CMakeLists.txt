@@ -1,0 +1,3 @@
+add_library(hvisim_io atomic_file.cpp snapshot_writer.cpp)
+target_include_directories(hvisim_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hvisim_io PRIVATE hdf5::hdf5 fmt::fmt hvisim_warnings)

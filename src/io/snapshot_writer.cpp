@@ -1,0 +1,1 @@
+#include "io/snapshot_writer.hpp"

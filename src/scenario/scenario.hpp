@@ -1,0 +1,78 @@
+// The scenario: everything a run needs, in SI units, after validation.
+//
+// A Scenario is plain data. It is produced by load_scenario() from a TOML file
+// (see scenario_loader.hpp) and consumed by the builder that lays out particles.
+// Every dimensional member carries its unit in its name.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hvisim {
+
+enum class ProjectileShape { sphere, cylinder, cuboid };
+enum class PlateEdge { free, clamped };
+enum class LatticeType { fcc, hcp };
+enum class Method { dem };  // "sph" and others come later on the same scenario format.
+
+struct ProjectileSpec {
+  ProjectileShape shape = ProjectileShape::sphere;
+  double diameter_m = 0.0;                  // sphere, cylinder
+  double length_m = 0.0;                    // cylinder, along its own axis
+  std::array<double, 3> size_m{0, 0, 0};    // cuboid edges along x, y, z (z = flight axis at pitch 0)
+  std::string material;                     // canonical built-in material name
+  double speed_m_per_s = 0.0;
+  double obliquity_rad = 0.0;               // angle between velocity and the plate normal
+  double pitch_rad = 0.0;                   // tilt of the projectile's own axis from the flight direction
+};
+
+struct PlateSpec {
+  double thickness_m = 0.0;
+  double width_m = 0.0;                     // square plate, centred on the shot line
+  std::string material;
+  double gap_m = 0.0;                       // free space from the previous plate's rear face
+  PlateEdge edge = PlateEdge::free;
+};
+
+// Model keys. Every optional override replaces the value derived from the
+// material properties (materials/model_parameters.hpp) for every material.
+struct ModelSpec {
+  Method method = Method::dem;
+  double spacing_m = 0.0;                   // nearest-neighbour distance r0
+  LatticeType lattice = LatticeType::fcc;
+  std::optional<double> stiffness_N_per_m;  // Hooke bond constant k
+  std::optional<double> epsilon_J;          // LJ well depth
+  std::optional<double> sigma_m;            // LJ length; r0 = 2^(1/6) sigma
+  std::optional<double> failure_strain;     // bond breaks when (r - r0)/r0 exceeds this
+  std::optional<double> mass_kg;            // particle mass
+  double skin_fraction = 0.3;               // Verlet skin, as a fraction of r0
+  double dt_safety = 0.05;                  // dt <= dt_safety * sqrt(m / k_max)
+  double max_step_fraction = 0.01;          // dt <= max_step_fraction * r0 / v_max
+};
+
+struct RunSpec {
+  double end_time_s = 0.0;                  // simulated time after first contact
+  std::optional<double> dt_s;               // empty = automatic
+  double snapshot_every_s = 0.0;
+  double energy_every_s = 0.0;              // 0 = automatic (about 200 rows per run)
+  int threads = 0;                          // 0 = OpenMP default
+};
+
+struct OutputSpec {
+  std::filesystem::path dir;                // absolute, or relative to the working directory
+};
+
+struct Scenario {
+  std::filesystem::path source_file;        // the file it was read from (empty if from a string)
+  ProjectileSpec projectile;
+  std::vector<PlateSpec> plates;            // in flight order; the first is the bumper
+  ModelSpec model;
+  RunSpec run;
+  OutputSpec output;
+};
+
+}  // namespace hvisim
