@@ -1,0 +1,1 @@
+hvisim_add_gtest(geometry_tests SOURCES lattice_test.cpp LIBS hvisim_geometry hvisim_materials)

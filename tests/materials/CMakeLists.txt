@@ -1,0 +1,1 @@
+hvisim_add_gtest(materials_tests SOURCES materials_test.cpp LIBS hvisim_materials)

@@ -1,0 +1,75 @@
+// The time loop of the particle model: velocity Verlet with a Verlet-skin
+// neighbour list, no damping, no thermostat, and the energy audit
+//   E = kinetic + pair + intact bonds + broken bonds (running sum) = const.
+#pragma once
+
+#include "dem/bond_slots.hpp"
+#include "dem/forces.hpp"
+#include "dem/interactions.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particle_state.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace hvisim {
+
+struct EnergyAudit {
+  double time_s = 0;
+  double kinetic_J = 0;
+  double pair_J = 0;
+  double bond_J = 0;
+  double broken_J = 0;
+  double total_J = 0;
+  double px_kg_m_per_s = 0, py_kg_m_per_s = 0, pz_kg_m_per_s = 0;
+  std::int64_t bonds_intact = 0;
+  double min_pair_distance_m = 0;   // closest pair at this instant
+};
+
+class Simulation {
+ public:
+  // Takes ownership of the initial state; computes the initial forces and energies.
+  Simulation(ParticleState state, BondSlots bonds, InteractionTable table, double dt_s, double skin_fraction);
+
+  // Advances one step: v += dt/2 f/m; x += dt v; forces; v += dt/2 f/m.
+  // With measure = true the force pass also records the potential energies, so
+  // that audit() describes the state after this step.
+  void step(bool measure);
+
+  // Energies and momentum after the last measured step (or the initial state).
+  EnergyAudit audit() const;
+
+  const ParticleState& state() const { return state_; }
+  const BondSlots& bonds() const { return bonds_; }
+  const InteractionTable& table() const { return table_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  double dt_s() const { return dt_s_; }
+  double time_s() const { return time_s_; }
+  std::int64_t steps_done() const { return steps_; }
+  std::uint64_t bonds_broken() const { return broken_slots_ / 2; }
+  std::size_t neighbor_builds() const { return neighbors_.builds; }
+
+ private:
+  void half_kick();
+  void refresh_neighbors_if_needed();
+
+  ParticleState state_;
+  BondSlots bonds_;
+  InteractionTable table_;
+  NeighborList neighbors_;
+  NeighborListBuilder builder_;
+  PotentialEnergies energies_;
+  std::vector<double> inverse_mass_;  // per material, 1/kg
+  double dt_s_;
+  double skin_m_;
+  double time_s_ = 0;
+  double measured_time_s_ = 0;
+  std::int64_t steps_ = 0;
+  std::uint64_t broken_slots_ = 0;
+};
+
+// FNV-1a (64 bit) over the bytes of x, y, z, vx, vy, vz of every particle in id
+// order, as 16 hex digits: equal checksums mean bit-identical final states.
+std::string state_checksum(const ParticleState& state);
+
+}  // namespace hvisim

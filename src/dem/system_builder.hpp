@@ -1,0 +1,48 @@
+// From a validated scenario to the initial particle system: lattice bodies,
+// per-material model parameters, the interaction table and the initial bonds.
+#pragma once
+
+#include "dem/bond_slots.hpp"
+#include "dem/interactions.hpp"
+#include "dem/particle_state.hpp"
+#include "materials/model_parameters.hpp"
+#include "scenario/scenario.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hvisim {
+
+struct BodySummary {
+  std::string name;
+  std::string material;
+  std::size_t particles = 0;
+  std::size_t fixed_particles = 0;
+  std::uint64_t bonds = 0;
+  double mass_kg = 0;           // particles * m
+  double nominal_mass_kg = 0;   // density * volume of the requested shape
+  double front_z_m = 0, rear_z_m = 0;  // plates only
+};
+
+struct BuiltSystem {
+  ParticleState state;
+  BondSlots bonds;
+  InteractionTable table;
+  std::vector<ParticleModel> materials;  // index = material index in the state
+  std::vector<BodySummary> bodies;       // index = body id
+  std::uint64_t bond_count = 0;
+  double contact_time_s = 0;             // time until the projectile's first particle reaches r0 of the bumper
+};
+
+// Relative tolerance on r0 for bonding initial neighbours [ours]: pairs closer than
+// (1 + tol) r0 in the same body are bonded. The next shell of FCC/HCP is at sqrt(2) r0.
+inline constexpr double kBondingTolerance = 0.05;
+
+BuiltSystem build_system(const Scenario& scenario);
+
+// Bonds every pair of particles of the same body closer than (1 + kBondingTolerance) r0.
+// Returns the number of bonds; throws if a particle would get more than kMaxBondsPerParticle.
+std::uint64_t bond_initial_neighbors(const ParticleState& state, double r0_m, BondSlots& bonds);
+
+}  // namespace hvisim

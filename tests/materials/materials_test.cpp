@@ -1,0 +1,76 @@
+// Built-in materials and the derivation of the particle model from their properties.
+#include "materials/materials.hpp"
+#include "materials/model_parameters.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace hvisim {
+namespace {
+
+TEST(Materials, NamesAreFoundWithAnySpellingOfThePrefix) {
+  ASSERT_NE(find_material("Al6061-T6"), nullptr);
+  EXPECT_EQ(find_material("al 6061-t6"), find_material("Al6061-T6"));
+  EXPECT_EQ(find_material("AA6061-T6"), find_material("Al6061-T6"));
+  EXPECT_EQ(find_material("Al6061-T6")->name, "Al6061-T6");
+  EXPECT_EQ(find_material("unobtainium"), nullptr);
+  EXPECT_EQ(find_material(""), nullptr);
+  EXPECT_NE(builtin_material_names().find("Al2017-T4"), std::string::npos);
+}
+
+TEST(Materials, EveryBuiltInMaterialHasPlausibleAluminiumProperties) {
+  for (const MaterialProperties& m : builtin_materials()) {
+    EXPECT_GT(m.density_kg_per_m3, 2600) << m.name;
+    EXPECT_LT(m.density_kg_per_m3, 2900) << m.name;
+    // Bulk sound speed of aluminium alloys: 4.8-5.5 km/s.
+    EXPECT_GT(m.bulk_sound_speed_m_per_s, 4800) << m.name;
+    EXPECT_LT(m.bulk_sound_speed_m_per_s, 5500) << m.name;
+    EXPECT_FALSE(m.sources.empty()) << m.name;
+  }
+}
+
+TEST(Materials, SoundSpeedFromModuliFollowsIsotropicElasticity) {
+  // Al2017-T4: E = 73.1 GPa, G = 27.2 GPa, rho = 2800 -> K = E G / (3 (3G - E)) = 78.1 GPa.
+  const MaterialProperties& m = *find_material("Al2017-T4");
+  const double K = 73.1e9 * 27.2e9 / (3 * (3 * 27.2e9 - 73.1e9));
+  EXPECT_NEAR(m.bulk_modulus_Pa(), K, 1e-6 * K);
+}
+
+TEST(ModelParameters, DerivationMatchesTheLatticeFormulas) {
+  const MaterialProperties& al = *find_material("Al6061-T6");
+  ModelSpec spec;
+  spec.spacing_m = 0.2e-3;
+  const ParticleModel p = derive_particle_model(al, spec);
+  const double r0 = spec.spacing_m;
+  EXPECT_DOUBLE_EQ(p.mass_kg, al.density_kg_per_m3 * r0 * r0 * r0 / std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(p.stiffness_N_per_m, 3 * r0 * al.bulk_modulus_Pa() / (2 * std::sqrt(2.0)));
+  EXPECT_DOUBLE_EQ(p.epsilon_J, p.stiffness_N_per_m * r0 * r0 / 72);
+  EXPECT_DOUBLE_EQ(p.sigma_m * std::pow(2.0, 1.0 / 6.0), r0);
+  EXPECT_DOUBLE_EQ(p.failure_strain, kDefaultFailureStrain);
+  // Bulk sound speed of the lattice, c_B = r0 sqrt(2k / 3m), equals the material's c0.
+  EXPECT_NEAR(r0 * std::sqrt(2 * p.stiffness_N_per_m / (3 * p.mass_kg)), al.bulk_sound_speed_m_per_s, 1e-9 * 5240);
+  // The worked example of the physics notes: a = 0.2 mm, K ~ 74 GPa -> k ~ 1.6e7 N/m, m ~ 1.5e-8 kg.
+  EXPECT_NEAR(p.stiffness_N_per_m, 1.6e7, 0.1e7);
+  EXPECT_NEAR(p.mass_kg, 1.53e-8, 0.02e-8);
+}
+
+TEST(ModelParameters, OverridesReplaceDerivedValuesAndEpsilonFollowsStiffness) {
+  const MaterialProperties& al = *find_material("Al6061-T6");
+  ModelSpec spec;
+  spec.spacing_m = 1e-4;
+  spec.stiffness_N_per_m = 2e7;
+  spec.failure_strain = 0.1;
+  spec.mass_kg = 3e-9;
+  ParticleModel p = derive_particle_model(al, spec);
+  EXPECT_EQ(p.stiffness_N_per_m, 2e7);
+  EXPECT_EQ(p.failure_strain, 0.1);
+  EXPECT_EQ(p.mass_kg, 3e-9);
+  EXPECT_DOUBLE_EQ(p.epsilon_J, 2e7 * 1e-8 / 72);
+  spec.epsilon_J = 1e-3;
+  p = derive_particle_model(al, spec);
+  EXPECT_EQ(p.epsilon_J, 1e-3);
+  EXPECT_DOUBLE_EQ(p.failure_length_m(), 1.1e-4);
+}
+
+}  // namespace
+}  // namespace hvisim
