@@ -1,1 +1,256 @@
+// SnapshotSeries: writes one HDF5 file per frame with the HDF5 C API and keeps the XDMF 3
+// index of the series up to date (layout in snapshot_writer.hpp).
 #include "io/snapshot_writer.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <array>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <utility>
+
+#include "io/atomic_file.hpp"
+
+namespace hvisim::io {
+namespace {
+
+constexpr std::string_view kFormatName = "hvisim-snapshot";
+constexpr std::int32_t kFormatVersion = 1;
+
+// Owns an HDF5 identifier and closes it with the matching H5?close function.
+class H5Id {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  H5Id(const H5Id&) = delete;
+  H5Id& operator=(const H5Id&) = delete;
+  ~H5Id() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t get() const { return id_; }
+  // Closes now and reports whether HDF5 succeeded (for the file, whose close flushes it).
+  bool close() { return closer_(std::exchange(id_, H5I_INVALID_HID)) >= 0; }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// The description of the deepest entry on HDF5's error stack (it carries the system error).
+std::string innermost_hdf5_error() {
+  std::string description = "no HDF5 error detail";
+  const H5E_walk2_t keep_first = [](unsigned depth, const H5E_error2_t* error, void* out) -> herr_t {
+    if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_first, &description);
+  return description;
+}
+
+// Writes the datasets and attributes of one snapshot into a new HDF5 file; every failing
+// HDF5 call throws std::runtime_error naming `reported` (the final path) and the call.
+class SnapshotFileWriter {
+ public:
+  SnapshotFileWriter(const std::filesystem::path& file, const std::filesystem::path& reported)
+      : reported_(reported),
+        file_(check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create"), H5Fclose),
+        vlen_string_(check(H5Tcopy(H5T_C_S1), "string type"), H5Tclose) {
+    check(H5Tset_size(vlen_string_.get(), H5T_VARIABLE), "string size");
+    check(H5Tset_cset(vlen_string_.get(), H5T_CSET_UTF8), "string charset");
+  }
+
+  // A 1-D (columns == 0) or count x columns dataset with a "units" attribute.
+  void dataset(const char* name, hid_t file_type, hid_t memory_type, std::size_t count, std::size_t columns,
+               const void* data, std::string_view units) {
+    const std::array<hsize_t, 2> dims{count, columns};
+    H5Id space(check(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), name), H5Sclose);
+    H5Id set(
+        check(H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+              name),
+        H5Dclose);
+    if (count > 0) check(H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+    string_attribute(set.get(), "units", units);
+  }
+
+  void scalar_attribute(const char* name, hid_t file_type, hid_t memory_type, const void* value) {
+    H5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
+    H5Id attribute(
+        check(H5Acreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
+        H5Aclose);
+    check(H5Awrite(attribute.get(), memory_type, value), name);
+  }
+
+  void string_attribute(hid_t owner, const char* name, std::string_view value) {
+    const std::string text(value);
+    const char* pointer = text.c_str();
+    H5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
+    H5Id attribute(
+        check(H5Acreate2(owner, name, vlen_string_.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
+        H5Aclose);
+    check(H5Awrite(attribute.get(), vlen_string_.get(), &pointer), name);
+  }
+
+  void string_array_attribute(const char* name, const std::vector<std::string>& values) {
+    std::vector<const char*> pointers;
+    pointers.reserve(values.size());
+    for (const std::string& value : values) pointers.push_back(value.c_str());
+    const hsize_t size = values.size();
+    H5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
+    H5Id attribute(
+        check(H5Acreate2(file_.get(), name, vlen_string_.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
+        H5Aclose);
+    if (!values.empty()) check(H5Awrite(attribute.get(), vlen_string_.get(), pointers.data()), name);
+  }
+
+  hid_t root() const { return file_.get(); }
+
+  void close() {
+    if (!file_.close()) fail("close (flush)");
+  }
+
+ private:
+  template <typename Id>
+  Id check(Id result, std::string_view what) const {
+    if (result < 0) fail(what);
+    return result;
+  }
+  [[noreturn]] void fail(std::string_view what) const {
+    throw std::runtime_error(fmt::format("cannot write snapshot {}: HDF5 call for '{}' failed: {}",
+                                         reported_.string(), what, innermost_hdf5_error()));
+  }
+
+  std::filesystem::path reported_;
+  H5Id file_;
+  H5Id vlen_string_;
+};
+
+void require_arrays(const SnapshotFrame& frame) {
+  if (frame.count == 0) return;
+  const std::array<const void*, 13> arrays{
+      frame.id,   frame.x_m,  frame.y_m,  frame.z_m,  frame.vx_m_per_s, frame.vy_m_per_s,  frame.vz_m_per_s,
+      frame.x0_m, frame.y0_m, frame.z0_m, frame.body, frame.material,   frame.intact_bonds};
+  for (const void* array : arrays) {
+    if (array == nullptr) throw std::invalid_argument("SnapshotFrame: an array is null while count > 0");
+  }
+}
+
+void interleave(std::vector<double>& xyz, std::size_t count, const double* x, const double* y,
+                const double* z) {
+  xyz.resize(3 * count);
+  for (std::size_t i = 0; i < count; ++i) {
+    xyz[3 * i] = x[i];
+    xyz[3 * i + 1] = y[i];
+    xyz[3 * i + 2] = z[i];
+  }
+}
+
+std::string data_item(std::string_view file_name, std::string_view dataset, std::size_t count, bool vector,
+                      std::string_view number_type, int precision_bytes) {
+  return fmt::format(
+      R"(<DataItem Dimensions="{}{}" NumberType="{}" Precision="{}" Format="HDF">{}:/{}</DataItem>)", count,
+      vector ? " 3" : "", number_type, precision_bytes, file_name, dataset);
+}
+
+std::string xdmf_attribute(std::string_view file_name, std::string_view name, std::size_t count, bool vector,
+                           std::string_view number_type, int precision_bytes) {
+  return fmt::format(
+      "        <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Node\">\n          {}\n        "
+      "</Attribute>\n",
+      name, vector ? "Vector" : "Scalar",
+      data_item(file_name, name, count, vector, number_type, precision_bytes));
+}
+
+}  // namespace
+
+SnapshotSeries::SnapshotSeries(std::filesystem::path dir, std::vector<std::string> body_names,
+                               std::vector<std::string> material_names)
+    : dir_(std::move(dir)),
+      index_path_(dir_ / "snapshots.xdmf"),
+      body_names_(std::move(body_names)),
+      material_names_(std::move(material_names)) {
+  std::error_code error;
+  std::filesystem::create_directories(dir_, error);
+  if (error) {
+    throw std::runtime_error(
+        fmt::format("cannot create snapshot folder {}: {}", dir_.string(), error.message()));
+  }
+}
+
+void SnapshotSeries::write(const SnapshotFrame& frame) {
+  require_arrays(frame);
+  const Entry entry{fmt::format("snapshot_{:06d}.h5", entries_.size()), frame.time_s, frame.count};
+  const std::filesystem::path final_path = dir_ / entry.file_name;
+  const std::filesystem::path temporary = temporary_path_for(final_path);
+  const std::size_t n = frame.count;
+  try {
+    SnapshotFileWriter file(temporary, final_path);
+    interleave(xyz_buffer_, n, frame.x_m, frame.y_m, frame.z_m);
+    file.dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m");
+    interleave(xyz_buffer_, n, frame.vx_m_per_s, frame.vy_m_per_s, frame.vz_m_per_s);
+    file.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m/s");
+    interleave(xyz_buffer_, n, frame.x0_m, frame.y0_m, frame.z0_m);
+    file.dataset("original_position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m");
+    file.dataset("id", H5T_STD_U64LE, H5T_NATIVE_UINT64, n, 0, frame.id, "1");
+    file.dataset("body", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.body, "1");
+    file.dataset("material", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.material, "1");
+    file.dataset("intact_bonds", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.intact_bonds, "1");
+    for (std::size_t i = vertex_index_.size(); i < n; ++i)
+      vertex_index_.push_back(static_cast<std::int64_t>(i));
+    file.dataset("vertex_index", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 0, vertex_index_.data(), "1");
+    file.scalar_attribute("time_s", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &frame.time_s);
+    file.scalar_attribute("step", H5T_STD_I64LE, H5T_NATIVE_INT64, &frame.step);
+    file.scalar_attribute("format_version", H5T_STD_I32LE, H5T_NATIVE_INT32, &kFormatVersion);
+    file.string_attribute(file.root(), "format", kFormatName);
+    file.string_array_attribute("body_names", body_names_);
+    file.string_array_attribute("material_names", material_names_);
+    file.close();
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw;
+  }
+  commit_temporary(temporary, final_path);
+
+  entries_.push_back(entry);
+  try {
+    write_index();
+  } catch (...) {
+    entries_.pop_back();
+    throw;
+  }
+}
+
+void SnapshotSeries::write_index() const {
+  std::string xml =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<Xdmf Version=\"3.0\">\n"
+      "  <Domain>\n"
+      "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Entry& entry : entries_) {
+    const std::string_view file = entry.file_name;
+    const std::size_t n = entry.count;
+    xml += fmt::format("      <Grid Name=\"{}\" GridType=\"Uniform\">\n", file.substr(0, file.size() - 3));
+    xml += fmt::format("        <Time Value=\"{}\"/>\n", entry.time_s);
+    xml += fmt::format(
+        "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\">\n"
+        "          {}\n        </Topology>\n",
+        n, data_item(file, "vertex_index", n, false, "Int", 8));
+    xml += fmt::format("        <Geometry GeometryType=\"XYZ\">\n          {}\n        </Geometry>\n",
+                       data_item(file, "position", n, true, "Float", 8));
+    xml += xdmf_attribute(file, "velocity", n, true, "Float", 8);
+    xml += xdmf_attribute(file, "original_position", n, true, "Float", 8);
+    // Declared Int 8 although stored as uint64: ParaView 5.11 reads "UInt 8" as 32-bit and
+    // saturates ids above 2^32, while "Int 8" arrives exact below 2^63.
+    xml += xdmf_attribute(file, "id", n, false, "Int", 8);
+    xml += xdmf_attribute(file, "body", n, false, "Int", 4);
+    xml += xdmf_attribute(file, "material", n, false, "Int", 4);
+    xml += xdmf_attribute(file, "intact_bonds", n, false, "Int", 4);
+    xml += "      </Grid>\n";
+  }
+  xml += "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  write_file_atomically(index_path_, xml);
+}
+
+}  // namespace hvisim::io

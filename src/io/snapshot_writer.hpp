@@ -1,5 +1,22 @@
-// Snapshot time series: one HDF5 file per snapshot plus an XDMF index that
+// Snapshot time series: one HDF5 file per snapshot plus an XDMF 3 index that
 // ParaView (Xdmf3 reader) and h5py open directly.
+//
+// Layout of <dir>/snapshot_NNNNNN.h5 (N = frame counter of this series, from 0):
+//   datasets  position, velocity, original_position (count x 3 float64, m, m/s, m),
+//             id (count uint64), body, material, intact_bonds (count int32),
+//             vertex_index (count int64, 0..count-1: the XDMF Polyvertex connectivity, without
+//             which ParaView's Xdmf3 reader makes no cells and shows nothing);
+//             each with a string attribute "units" ("m", "m/s" or "1").
+//   root attributes  time_s (float64), step (int64), body_names and material_names
+//             (1-D arrays of variable-length UTF-8 strings), format = "hvisim-snapshot",
+//             format_version = 1 (int32).
+// <dir>/snapshots.xdmf is a temporal collection of all frames written so far, with relative
+// references into the .h5 files. Both kinds of file are written under a temporary name and
+// renamed into place, so a reader never sees a half-written one.
+//
+// A series always starts a fresh index: snapshots left in `dir` by an earlier (crashed) process
+// are not read; the first write() replaces their snapshots.xdmf and frames with the same
+// number are overwritten.
 #pragma once
 
 #include <cstddef>
@@ -16,19 +33,19 @@ struct SnapshotFrame {
   double time_s = 0.0;
   std::int64_t step = 0;
   std::size_t count = 0;
-  const std::uint64_t* id = nullptr;          // stable particle id
-  const double* x_m = nullptr;                // current position
+  const std::uint64_t* id = nullptr;  // stable particle id
+  const double* x_m = nullptr;        // current position
   const double* y_m = nullptr;
   const double* z_m = nullptr;
   const double* vx_m_per_s = nullptr;
   const double* vy_m_per_s = nullptr;
   const double* vz_m_per_s = nullptr;
-  const double* x0_m = nullptr;               // original (t = 0) position
+  const double* x0_m = nullptr;  // original (t = 0) position
   const double* y0_m = nullptr;
   const double* z0_m = nullptr;
-  const std::int32_t* body = nullptr;         // 0 = projectile, 1.. = plates in flight order
-  const std::int32_t* material = nullptr;     // index into the series' material names
-  const std::int32_t* intact_bonds = nullptr; // bonds still intact on this particle
+  const std::int32_t* body = nullptr;          // 0 = projectile, 1.. = plates in flight order
+  const std::int32_t* material = nullptr;      // index into the series' material names
+  const std::int32_t* intact_bonds = nullptr;  // bonds still intact on this particle
 };
 
 class SnapshotSeries {
@@ -39,13 +56,17 @@ class SnapshotSeries {
                  std::vector<std::string> material_names);
 
   // Writes dir/snapshot_NNNNNN.h5 and rewrites dir/snapshots.xdmf, each to a
-  // temporary name renamed into place. Throws std::runtime_error on I/O failure.
+  // temporary name renamed into place. Throws std::invalid_argument if count > 0 and an array
+  // is missing, std::runtime_error (naming the file) on I/O failure; the index and the
+  // frame counter then stay as before the call.
   void write(const SnapshotFrame& frame);
 
   const std::filesystem::path& index_path() const { return index_path_; }
   std::size_t frames_written() const { return entries_.size(); }
 
  private:
+  void write_index() const;
+
   struct Entry {
     std::string file_name;
     double time_s;
@@ -56,6 +77,8 @@ class SnapshotSeries {
   std::vector<std::string> body_names_;
   std::vector<std::string> material_names_;
   std::vector<Entry> entries_;
+  std::vector<double> xyz_buffer_;          // count x 3 interleaving buffer, reused across writes
+  std::vector<std::int64_t> vertex_index_;  // 0, 1, 2, ... grown to the largest count so far
 };
 
 }  // namespace hvisim::io

@@ -1,0 +1,78 @@
+// Tests of EnergyLog: header, full-precision rows, flushing and errors.
+#include "io/energy_log.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "test_files.hpp"
+
+namespace hvisim::io {
+namespace {
+
+using testing::read_text;
+using testing::TempFolder;
+
+TEST(EnergyLog, WritesTheHeaderAtOnce) {
+  const TempFolder folder;
+  const EnergyLog log(folder.path() / "energy.csv");
+  EXPECT_EQ(read_text(log.path()),
+            "time_s,kinetic_J,pair_J,bond_J,broken_J,total_J,px_kg_m_per_s,py_kg_m_per_s,pz_kg_m_per_s,"
+            "bonds_intact\n");
+}
+
+TEST(EnergyLog, RowsAreFlushedAndRoundTripExactly) {
+  const TempFolder folder;
+  EnergyLog log(folder.path() / "energy.csv");
+  const EnergyRow row{1e-7, 0.1,   -2.5e-300, 1.0 / 3.0,       0.0, 12345.678901234567,
+                      -0.0, 1e300, 2.0,       9007199254740993};
+  log.append(row);
+  log.append(EnergyRow{2e-7, 1, 2, 3, 4, 10, 0, 0, 0, 0});
+
+  std::istringstream lines(read_text(log.path()));  // read while the log is still open
+  std::string header, first, second, extra;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_FALSE(std::getline(lines, extra));
+  EXPECT_EQ(second, "2e-07,1,2,3,4,10,0,0,0,0");
+
+  std::istringstream fields(first);
+  std::string field;
+  const double expected[] = {row.time_s,  row.kinetic_J, row.pair_J, row.bond_J, row.broken_J,
+                             row.total_J, row.px,        row.py,     row.pz};
+  for (const double value : expected) {
+    ASSERT_TRUE(std::getline(fields, field, ','));
+    EXPECT_EQ(std::strtod(field.c_str(), nullptr), value) << field;
+  }
+  ASSERT_TRUE(std::getline(fields, field, ','));
+  EXPECT_EQ(field, "9007199254740993");
+  EXPECT_NE(first.find("0.3333333333333333"), std::string::npos) << first;
+}
+
+TEST(EnergyLog, ThrowsNamingThePathWhenItCannotBeOpened) {
+  const TempFolder folder;
+  const auto path = folder.path() / "missing" / "energy.csv";
+  try {
+    EnergyLog log(path);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos) << error.what();
+  }
+}
+
+TEST(EnergyLog, ThrowsNamingThePathWhenAWriteFails) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  try {
+    const EnergyLog log("/dev/full");  // flushing the header fails: no space left on device
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("/dev/full"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace hvisim::io
