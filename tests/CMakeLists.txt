@@ -17,6 +17,24 @@ function(hvisim_add_gtest name)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The Python checks need h5py and numpy: prefer an interpreter that has them (a pyenv python on
+# PATH may not see Debian's python3-h5py). Without one the tests report SKIP (exit code 77).
+find_package(Python3 COMPONENTS Interpreter)
+set(_hvisim_python "")
+foreach(_candidate IN ITEMS ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(NOT _hvisim_python AND EXISTS "${_candidate}")
+    execute_process(COMMAND "${_candidate}" -c "import h5py, numpy" RESULT_VARIABLE _status
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(_status EQUAL 0)
+      set(_hvisim_python "${_candidate}")
+    endif()
+  endif()
+endforeach()
+if(NOT _hvisim_python)
+  set(_hvisim_python "${Python3_EXECUTABLE}")
+endif()
+set(HVISIM_PYTHON "${_hvisim_python}" CACHE FILEPATH "Python with h5py and numpy for the Python checks")
+
 add_subdirectory(materials)
 add_subdirectory(scenario)
 add_subdirectory(geometry)

@@ -6,7 +6,7 @@
 namespace hvisim {
 
 std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborList& neighbors,
-                             const InteractionTable& table, PotentialEnergies* energies) {
+                             const InteractionTable& table, double half_dt_s, PotentialEnergies* energies) {
   const std::size_t n = s.size();
   const double r0 = table.r0_m;
   const double r0_sq = r0 * r0;
@@ -43,6 +43,8 @@ std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborL
     const double k_bond = table.stiffness_N_per_m[static_cast<std::size_t>(mi)];
     const double r_fail = table.failure_length_m[static_cast<std::size_t>(mi)];
     std::uint32_t* slot = bonds.of(i);
+    double broken_fx = 0, broken_fy = 0, broken_fz = 0, broken_J = 0;
+    bool broke = false;
     for (int b = 0; b < kMaxBondsPerParticle; ++b) {
       const std::uint32_t j = slot[b];
       if (j == kNoBond) continue;
@@ -53,7 +55,11 @@ std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborL
       const ForceAndEnergy fe = hooke_tension(r, r0, k_bond);
       if (r > r_fail) {
         slot[b] = kNoBond;
-        s.broken_energy_J[i] += 0.5 * fe.energy_J;
+        broke = true;
+        broken_J += 0.5 * fe.energy_J;
+        broken_fx += fe.force_over_r * dx;
+        broken_fy += fe.force_over_r * dy;
+        broken_fz += fe.force_over_r * dz;
         ++cleared;
         continue;
       }
@@ -61,6 +67,16 @@ std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborL
       fy += fe.force_over_r * dy;
       fz += fe.force_over_r * dz;
       bond_J += 0.5 * fe.energy_J;
+    }
+    if (broke) {
+      double kick_J = 0;  // dK_i of the header: what the broken force would have added
+      if (!s.fixed[i] && half_dt_s > 0) {
+        const double m = table.mass_kg[static_cast<std::size_t>(mi)], c = half_dt_s / m;
+        const double ux = s.vx_m_per_s[i] + c * fx, uy = s.vy_m_per_s[i] + c * fy, uz = s.vz_m_per_s[i] + c * fz;
+        const double wx = ux + c * broken_fx, wy = uy + c * broken_fy, wz = uz + c * broken_fz;
+        kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
+      }
+      s.broken_energy_J[i] += broken_J + kick_J;
     }
 
     s.fx_N[i] = fx;

@@ -42,13 +42,13 @@ inline ForceAndEnergy hooke_tension(double r, double r0, double k) {
 // Parameters the force loop needs, per material and per material pair.
 struct InteractionTable {
   int material_count = 0;
-  double r0_m = 0;                 // common spacing: LJ minimum and bond rest length
+  double r0_m = 0;  // common spacing: LJ minimum and bond rest length
   double sigma_m = 0;
-  double list_cutoff_m = 0;        // r0 (1 + skin): neighbour list radius
-  std::vector<double> epsilon_J;   // [a * material_count + b], eps_ab = sqrt(eps_a eps_b) [ours]
-  std::vector<double> stiffness_N_per_m;   // [a] bond constant of material a
-  std::vector<double> failure_length_m;    // [a] r_b = r0 (1 + failure strain)
-  std::vector<double> mass_kg;             // [a]
+  double list_cutoff_m = 0;               // r0 (1 + skin): neighbour list radius
+  std::vector<double> epsilon_J;          // [a * material_count + b], eps_ab = sqrt(eps_a eps_b) [ours]
+  std::vector<double> stiffness_N_per_m;  // [a] bond constant of material a
+  std::vector<double> failure_length_m;   // [a] r_b = r0 (1 + failure strain)
+  std::vector<double> mass_kg;            // [a]
 
   double epsilon(int a, int b) const { return epsilon_J[static_cast<std::size_t>(a * material_count + b)]; }
 };

@@ -2,9 +2,9 @@
 
 #include "dem/deterministic_sum.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cstring>
-#include <fmt/format.h>
 #include <numeric>
 
 namespace hvisim {
@@ -19,7 +19,7 @@ Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable ta
   table_.list_cutoff_m = table_.r0_m + skin_m_;
   for (double m : table_.mass_kg) inverse_mass_.push_back(1.0 / m);
   builder_.build(state_, table_.list_cutoff_m, neighbors_);
-  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, &energies_);
+  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, 0.0, &energies_);
 }
 
 void Simulation::half_kick() {
@@ -57,7 +57,7 @@ void Simulation::step(bool measure) {
     s.z_m[i] += dt * s.vz_m_per_s[i];
   }
   refresh_neighbors_if_needed();
-  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, measure ? &energies_ : nullptr);
+  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, half_dt, measure ? &energies_ : nullptr);
   half_kick();
   ++steps_;
   time_s_ = static_cast<double>(steps_) * dt_s_;
@@ -85,10 +85,10 @@ EnergyAudit Simulation::audit() const {
   std::int64_t slots = 0;
   for (std::size_t i = 0; i < n; ++i) slots += bonds_.intact_count(i);
   a.bonds_intact = slots / 2;
-  a.min_pair_distance_m = energies_.min_pair_distance_m.empty()
-                              ? 0.0
-                              : *std::min_element(energies_.min_pair_distance_m.begin(),
-                                                  energies_.min_pair_distance_m.end());
+  a.min_pair_distance_m =
+      energies_.min_pair_distance_m.empty()
+          ? 0.0
+          : *std::min_element(energies_.min_pair_distance_m.begin(), energies_.min_pair_distance_m.end());
   return a;
 }
 

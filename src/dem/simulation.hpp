@@ -23,7 +23,7 @@ struct EnergyAudit {
   double total_J = 0;
   double px_kg_m_per_s = 0, py_kg_m_per_s = 0, pz_kg_m_per_s = 0;
   std::int64_t bonds_intact = 0;
-  double min_pair_distance_m = 0;   // closest pair at this instant
+  double min_pair_distance_m = 0;  // closest pair at this instant
 };
 
 class Simulation {

@@ -23,7 +23,8 @@ std::uint64_t bond_initial_neighbors(const ParticleState& state, double r0_m, Bo
       const std::uint32_t j = list.index[k];
       if (state.body[j] != state.body[i]) continue;
       if (used == kMaxBondsPerParticle)
-        throw std::logic_error("particle " + std::to_string(state.id[i]) + " has more than 12 initial neighbours");
+        throw std::logic_error("particle " + std::to_string(state.id[i]) +
+                               " has more than 12 initial neighbours");
       bonds.of(i)[used++] = j;
     }
     slots += static_cast<std::uint64_t>(used);
@@ -64,7 +65,8 @@ BuiltSystem build_system(const Scenario& scenario) {
   std::size_t i = 0;
   for (std::size_t body = 0; body < bodies.size(); ++body) {
     const BodyPoints& b = bodies[body];
-    const auto mat = static_cast<std::int32_t>(std::find(names.begin(), names.end(), b.material) - names.begin());
+    const auto mat =
+        static_cast<std::int32_t>(std::find(names.begin(), names.end(), b.material) - names.begin());
     BodySummary summary;
     summary.name = b.name;
     summary.material = b.material;
@@ -91,7 +93,8 @@ BuiltSystem build_system(const Scenario& scenario) {
 
   sys.bond_count = bond_initial_neighbors(s, t.r0_m, sys.bonds);
   for (std::size_t p = 0; p < s.size(); ++p)
-    sys.bodies[static_cast<std::size_t>(s.body[p])].bonds += static_cast<std::uint64_t>(sys.bonds.intact_count(p));
+    sys.bodies[static_cast<std::size_t>(s.body[p])].bonds +=
+        static_cast<std::uint64_t>(sys.bonds.intact_count(p));
   for (BodySummary& b : sys.bodies) b.bonds /= 2;
 
   // First contact: the leading particle starts kStartGapOverR0 r0 (in z) from the first layer.

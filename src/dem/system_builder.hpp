@@ -20,8 +20,8 @@ struct BodySummary {
   std::size_t particles = 0;
   std::size_t fixed_particles = 0;
   std::uint64_t bonds = 0;
-  double mass_kg = 0;           // particles * m
-  double nominal_mass_kg = 0;   // density * volume of the requested shape
+  double mass_kg = 0;                  // particles * m
+  double nominal_mass_kg = 0;          // density * volume of the requested shape
   double front_z_m = 0, rear_z_m = 0;  // plates only
 };
 
@@ -32,7 +32,7 @@ struct BuiltSystem {
   std::vector<ParticleModel> materials;  // index = material index in the state
   std::vector<BodySummary> bodies;       // index = body id
   std::uint64_t bond_count = 0;
-  double contact_time_s = 0;             // time until the projectile's first particle reaches r0 of the bumper
+  double contact_time_s = 0;  // time until the projectile's first particle reaches r0 of the bumper
 };
 
 // Relative tolerance on r0 for bonding initial neighbours [ours]: pairs closer than

@@ -22,7 +22,8 @@ double closest_approach_m(const InteractionTable& t, int a, int b, double v) {
   return 0.5 * (lo + hi);
 }
 
-TimeStepChoice choose_time_step(const InteractionTable& t, double v_rel, double dt_safety, double max_step_fraction) {
+TimeStepChoice choose_time_step(const InteractionTable& t, double v_rel, double dt_safety,
+                                double max_step_fraction) {
   TimeStepChoice c;
   double m_min = t.mass_kg[0];
   double k_max = 0.0;

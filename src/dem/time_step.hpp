@@ -17,9 +17,9 @@ struct TimeStepChoice {
   double dt_s = 0;
   double stiffness_limit_s = 0;
   double kinematic_limit_s = 0;
-  double closest_approach_m = 0;      // r_min of the binary-collision estimate
-  double max_stiffness_N_per_m = 0;   // k_max
-  std::string limited_by;             // "stiffness" or "kinematics"
+  double closest_approach_m = 0;     // r_min of the binary-collision estimate
+  double max_stiffness_N_per_m = 0;  // k_max
+  std::string limited_by;            // "stiffness" or "kinematics"
 };
 
 TimeStepChoice choose_time_step(const InteractionTable& table, double max_relative_speed_m_per_s,

@@ -15,7 +15,8 @@ Vec3 flight_direction(const ProjectileSpec& projectile) {
 namespace {
 
 // The projectile in its own frame: centred at the origin, own axis along +z.
-std::vector<Vec3> projectile_points(const ProjectileSpec& p, LatticeType lattice, double r0, double& volume_m3) {
+std::vector<Vec3> projectile_points(const ProjectileSpec& p, LatticeType lattice, double r0,
+                                    double& volume_m3) {
   const Vec3 origin{0, 0, 0};
   switch (p.shape) {
     case ProjectileShape::sphere: {
@@ -52,8 +53,9 @@ BodyPoints lay_out_plate(const PlateSpec& plate, LatticeType lattice, double r0,
   b.rear_z_m = front_z + thickness;
   b.nominal_volume_m3 = plate.width_m * plate.width_m * plate.thickness_m;
   const Vec3 anchor{0.0, 0.0, front_z + 0.5 * h};
-  b.positions_m = lattice_points_in_box(lattice, r0, anchor, {-half_w, -half_w, front_z + 0.5 * h},
-                                        {half_w, half_w, front_z + 0.5 * h + static_cast<double>(layers - 1) * h});
+  b.positions_m =
+      lattice_points_in_box(lattice, r0, anchor, {-half_w, -half_w, front_z + 0.5 * h},
+                            {half_w, half_w, front_z + 0.5 * h + static_cast<double>(layers - 1) * h});
   b.fixed.assign(b.positions_m.size(), 0);
   if (plate.edge == PlateEdge::clamped) {
     // The outer rim, one spacing wide, is held in place.

@@ -16,14 +16,14 @@
 namespace hvisim {
 
 struct BodyPoints {
-  std::string name;             // "projectile", "plate1", ...
-  std::string material;         // canonical material name
+  std::string name;      // "projectile", "plate1", ...
+  std::string material;  // canonical material name
   std::vector<Vec3> positions_m;
   std::vector<std::uint8_t> fixed;  // 1 = held in place (clamped rim)
   Vec3 velocity_m_per_s;
-  double nominal_volume_m3 = 0; // of the requested shape
-  double front_z_m = 0;         // plates: z of the front face (the first particle layer lies h/2 behind it)
-  double rear_z_m = 0;          // plates: z of the rear face
+  double nominal_volume_m3 = 0;  // of the requested shape
+  double front_z_m = 0;          // plates: z of the front face (the first particle layer lies h/2 behind it)
+  double rear_z_m = 0;           // plates: z of the rear face
 };
 
 // Returns the projectile first, then the plates in flight order.

@@ -6,8 +6,10 @@ namespace hvisim {
 
 double lattice_layer_spacing_m(LatticeType lattice, double r0_m) {
   switch (lattice) {
-    case LatticeType::fcc: return r0_m / std::sqrt(2.0);
-    case LatticeType::hcp: return r0_m * std::sqrt(2.0 / 3.0);
+    case LatticeType::fcc:
+      return r0_m / std::sqrt(2.0);
+    case LatticeType::hcp:
+      return r0_m * std::sqrt(2.0 / 3.0);
   }
   return r0_m;
 }
@@ -15,8 +17,8 @@ double lattice_layer_spacing_m(LatticeType lattice, double r0_m) {
 namespace {
 
 bool in_box(Vec3 p, Vec3 lo, Vec3 hi, double tol) {
-  return p.x >= lo.x - tol && p.x <= hi.x + tol && p.y >= lo.y - tol && p.y <= hi.y + tol && p.z >= lo.z - tol &&
-         p.z <= hi.z + tol;
+  return p.x >= lo.x - tol && p.x <= hi.x + tol && p.y >= lo.y - tol && p.y <= hi.y + tol &&
+         p.z >= lo.z - tol && p.z <= hi.z + tol;
 }
 
 // Integer range [first, last] of k such that anchor + k * pitch lies in [lo, hi] (with tolerance).
@@ -76,8 +78,12 @@ std::vector<Vec3> lattice_points_where(LatticeType lattice, double r0_m, Vec3 an
   std::vector<Vec3> out;
   const double tol = 1e-9 * r0_m;
   switch (lattice) {
-    case LatticeType::fcc: fcc_points(r0_m, anchor, lo, hi, tol, inside, out); break;
-    case LatticeType::hcp: hcp_points(r0_m, anchor, lo, hi, tol, inside, out); break;
+    case LatticeType::fcc:
+      fcc_points(r0_m, anchor, lo, hi, tol, inside, out);
+      break;
+    case LatticeType::hcp:
+      hcp_points(r0_m, anchor, lo, hi, tol, inside, out);
+      break;
   }
   return out;
 }

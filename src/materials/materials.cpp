@@ -82,7 +82,8 @@ std::vector<MaterialProperties> make_table() {
     m.density_kg_per_m3 = 2800.0;
     m.youngs_modulus_Pa = 73.1 * GPa;
     m.shear_modulus_Pa = 27.2 * GPa;
-    m.bulk_sound_speed_m_per_s = sound_speed_from_moduli(m.density_kg_per_m3, m.youngs_modulus_Pa, m.shear_modulus_Pa);
+    m.bulk_sound_speed_m_per_s =
+        sound_speed_from_moduli(m.density_kg_per_m3, m.youngs_modulus_Pa, m.shear_modulus_Pa);
     m.yield_strength_Pa = 275 * MPa;
     m.elongation_at_break = 0.22;
     m.bulk_sound_speed_origin = "from E and G";
@@ -95,7 +96,8 @@ std::vector<MaterialProperties> make_table() {
     m.density_kg_per_m3 = 2710.0;
     m.youngs_modulus_Pa = 69.0 * GPa;
     m.shear_modulus_Pa = 26.0 * GPa;
-    m.bulk_sound_speed_m_per_s = sound_speed_from_moduli(m.density_kg_per_m3, m.youngs_modulus_Pa, m.shear_modulus_Pa);
+    m.bulk_sound_speed_m_per_s =
+        sound_speed_from_moduli(m.density_kg_per_m3, m.youngs_modulus_Pa, m.shear_modulus_Pa);
     m.yield_strength_Pa = 34 * MPa;
     m.elongation_at_break = 0.45;
     m.bulk_sound_speed_origin = "from E and G";
@@ -114,7 +116,8 @@ const std::vector<MaterialProperties>& table() {
 std::string normalise(std::string_view name) {
   std::string s;
   for (char c : name)
-    if (std::isalnum(static_cast<unsigned char>(c))) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (s.starts_with("aa") || s.starts_with("al")) s.erase(0, 2);
   return s;
 }

@@ -12,20 +12,22 @@
 namespace hvisim {
 
 struct MaterialProperties {
-  std::string name;                             // canonical name, e.g. "Al6061-T6"
+  std::string name;  // canonical name, e.g. "Al6061-T6"
   double density_kg_per_m3 = 0.0;
-  double bulk_sound_speed_m_per_s = 0.0;        // c0 of the Hugoniot fit, or sqrt(K/rho) from E and G
-  std::optional<double> hugoniot_slope_s;       // Us = c0 + s up
+  double bulk_sound_speed_m_per_s = 0.0;   // c0 of the Hugoniot fit, or sqrt(K/rho) from E and G
+  std::optional<double> hugoniot_slope_s;  // Us = c0 + s up
   std::optional<double> gruneisen_gamma0;
   double youngs_modulus_Pa = 0.0;
   double shear_modulus_Pa = 0.0;
   double yield_strength_Pa = 0.0;
   std::optional<double> ultimate_tensile_strength_Pa;
-  std::optional<double> elongation_at_break;    // fraction, not percent
-  std::string bulk_sound_speed_origin;          // "Hugoniot fit" or "from E and G"
-  std::string sources;                          // citation keys, see docs/materials.md
+  std::optional<double> elongation_at_break;  // fraction, not percent
+  std::string bulk_sound_speed_origin;        // "Hugoniot fit" or "from E and G"
+  std::string sources;                        // citation keys, see docs/materials.md
 
-  double bulk_modulus_Pa() const { return density_kg_per_m3 * bulk_sound_speed_m_per_s * bulk_sound_speed_m_per_s; }
+  double bulk_modulus_Pa() const {
+    return density_kg_per_m3 * bulk_sound_speed_m_per_s * bulk_sound_speed_m_per_s;
+  }
 };
 
 // All built-in materials, in a fixed order.

@@ -21,13 +21,13 @@ inline constexpr double kDefaultFailureStrain = 0.05;
 inline constexpr double kLjMinimumOverSigma = 1.122462048309373;
 
 struct ParticleModel {
-  std::string material;       // canonical material name
-  double spacing_m = 0.0;     // r0: nearest-neighbour distance, LJ minimum, bond rest length
-  double mass_kg = 0.0;       // m = rho V_cell
+  std::string material;            // canonical material name
+  double spacing_m = 0.0;          // r0: nearest-neighbour distance, LJ minimum, bond rest length
+  double mass_kg = 0.0;            // m = rho V_cell
   double stiffness_N_per_m = 0.0;  // k of the Hooke bond
-  double epsilon_J = 0.0;     // LJ well depth
-  double sigma_m = 0.0;       // LJ length, r0 / 2^(1/6)
-  double failure_strain = 0.0;  // bond breaks when (r - r0) / r0 > failure_strain
+  double epsilon_J = 0.0;          // LJ well depth
+  double sigma_m = 0.0;            // LJ length, r0 / 2^(1/6)
+  double failure_strain = 0.0;     // bond breaks when (r - r0) / r0 > failure_strain
 
   double failure_length_m() const { return spacing_m * (1.0 + failure_strain); }
 };

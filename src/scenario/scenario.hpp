@@ -21,20 +21,20 @@ enum class Method { dem };  // "sph" and others come later on the same scenario 
 
 struct ProjectileSpec {
   ProjectileShape shape = ProjectileShape::sphere;
-  double diameter_m = 0.0;                  // sphere, cylinder
-  double length_m = 0.0;                    // cylinder, along its own axis
-  std::array<double, 3> size_m{0, 0, 0};    // cuboid edges along x, y, z (z = flight axis at pitch 0)
-  std::string material;                     // canonical built-in material name
+  double diameter_m = 0.0;                // sphere, cylinder
+  double length_m = 0.0;                  // cylinder, along its own axis
+  std::array<double, 3> size_m{0, 0, 0};  // cuboid edges along x, y, z (z = flight axis at pitch 0)
+  std::string material;                   // canonical built-in material name
   double speed_m_per_s = 0.0;
-  double obliquity_rad = 0.0;               // angle between velocity and the plate normal
-  double pitch_rad = 0.0;                   // tilt of the projectile's own axis from the flight direction
+  double obliquity_rad = 0.0;  // angle between velocity and the plate normal
+  double pitch_rad = 0.0;      // tilt of the projectile's own axis from the flight direction
 };
 
 struct PlateSpec {
   double thickness_m = 0.0;
-  double width_m = 0.0;                     // square plate, centred on the shot line
+  double width_m = 0.0;  // square plate, centred on the shot line
   std::string material;
-  double gap_m = 0.0;                       // free space from the previous plate's rear face
+  double gap_m = 0.0;  // free space from the previous plate's rear face
   PlateEdge edge = PlateEdge::free;
 };
 
@@ -42,7 +42,7 @@ struct PlateSpec {
 // material properties (materials/model_parameters.hpp) for every material.
 struct ModelSpec {
   Method method = Method::dem;
-  double spacing_m = 0.0;                   // nearest-neighbour distance r0
+  double spacing_m = 0.0;  // nearest-neighbour distance r0
   LatticeType lattice = LatticeType::fcc;
   std::optional<double> stiffness_N_per_m;  // Hooke bond constant k
   std::optional<double> epsilon_J;          // LJ well depth
@@ -55,21 +55,21 @@ struct ModelSpec {
 };
 
 struct RunSpec {
-  double end_time_s = 0.0;                  // simulated time after first contact
-  std::optional<double> dt_s;               // empty = automatic
+  double end_time_s = 0.0;     // simulated time after first contact
+  std::optional<double> dt_s;  // empty = automatic
   double snapshot_every_s = 0.0;
-  double energy_every_s = 0.0;              // 0 = automatic (about 200 rows per run)
-  int threads = 0;                          // 0 = OpenMP default
+  double energy_every_s = 0.0;  // 0 = automatic (about 200 rows per run)
+  int threads = 0;              // 0 = OpenMP default
 };
 
 struct OutputSpec {
-  std::filesystem::path dir;                // absolute, or relative to the working directory
+  std::filesystem::path dir;  // absolute, or relative to the working directory
 };
 
 struct Scenario {
-  std::filesystem::path source_file;        // the file it was read from (empty if from a string)
+  std::filesystem::path source_file;  // the file it was read from (empty if from a string)
   ProjectileSpec projectile;
-  std::vector<PlateSpec> plates;            // in flight order; the first is the bumper
+  std::vector<PlateSpec> plates;  // in flight order; the first is the bumper
   ModelSpec model;
   RunSpec run;
   OutputSpec output;

@@ -6,10 +6,10 @@
 
 #include "../support/test_scenarios.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
-#include <numbers>
 #include <omp.h>
+#include <cmath>
+#include <numbers>
 
 namespace hvisim {
 namespace {
@@ -74,10 +74,10 @@ TEST(Engine, OverstretchedBondBreaksOnceAndItsEnergyIsTallied) {
   const EnergyAudit a = sim.audit();
   EXPECT_EQ(a.bonds_intact, 0);
   EXPECT_EQ(a.bond_J, 0.0);
-  // The broken-bond sink holds about 1/2 k (0.05 r0)^2; the total is conserved up to the
-  // O(dt) error of removing a force k eps_b r0 within one step (about F v dt / 2 = 5e-4 E here).
+  // The broken-bond sink holds about 1/2 k (0.05 r0)^2 and the total is conserved: without
+  // the half-kick term of the tally the break would err by F v dt / 2 = 5e-4 E here.
   EXPECT_NEAR(a.broken_J, 0.5 * k * std::pow(0.05 * r0, 2), 0.05 * a.broken_J);
-  EXPECT_NEAR(a.total_J, e0, 1e-3 * e0);
+  EXPECT_NEAR(a.total_J, e0, 1e-6 * e0);
   // After breaking the particles fly apart freely.
   EXPECT_GT(sim.state().x_m[1] - sim.state().x_m[0], 1.05 * r0);
 }
@@ -107,10 +107,10 @@ struct ImpactResult {
 
 ImpactResult run_impact(const Scenario& scenario, int steps_per_audit, double time_s) {
   BuiltSystem sys = build_system(scenario);
-  const TimeStepChoice dt =
-      choose_time_step(sys.table, scenario.projectile.speed_m_per_s, scenario.model.dt_safety,
-                       scenario.model.max_step_fraction);
-  Simulation sim(std::move(sys.state), std::move(sys.bonds), sys.table, dt.dt_s, scenario.model.skin_fraction);
+  const TimeStepChoice dt = choose_time_step(sys.table, scenario.projectile.speed_m_per_s,
+                                             scenario.model.dt_safety, scenario.model.max_step_fraction);
+  Simulation sim(std::move(sys.state), std::move(sys.bonds), sys.table, dt.dt_s,
+                 scenario.model.skin_fraction);
   const EnergyAudit e0 = sim.audit();
   const double p0 = std::abs(e0.pz_kg_m_per_s);
   ImpactResult r;
@@ -136,7 +136,7 @@ TEST(Engine, ElasticLowSpeedContactConservesEnergy) {
   const Scenario s = testing::sphere_on_plate(1.6e-3, 0.6e-3, 4e-3, 50, 0.2e-3, 0);
   const ImpactResult r = run_impact(s, 20, 1.0e-6);
   EXPECT_EQ(r.broken, 0u);
-  EXPECT_LT(r.max_drift, 1e-5);   // stated bound for an elastic contact
+  EXPECT_LT(r.max_drift, 1e-5);  // stated bound for an elastic contact
   EXPECT_LT(r.max_momentum_error, 1e-12);
 }
 
@@ -145,7 +145,7 @@ TEST(Engine, FragmentingImpactConservesEnergyAndMomentum) {
   const Scenario s = testing::sphere_on_plate(2e-3, 0.6e-3, 6e-3, 5000, 0.2e-3, 0);
   const ImpactResult r = run_impact(s, 25, 1.0e-6);
   EXPECT_GT(r.broken, r.bonds / 50);
-  EXPECT_LT(r.max_drift, 1e-3);   // the bound of the acceptance scene
+  EXPECT_LT(r.max_drift, 1e-3);  // the bound of the acceptance scene
   EXPECT_LT(r.max_momentum_error, 1e-9);
 }
 

@@ -2,8 +2,8 @@
 #include "dem/interactions.hpp"
 #include "dem/time_step.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace hvisim {
 namespace {

@@ -1,13 +1,13 @@
 // Lattice generation and the layout of projectile and plates.
-#include "geometry/bodies.hpp"
 #include "geometry/lattice.hpp"
+#include "geometry/bodies.hpp"
 #include "materials/model_parameters.hpp"
 
 #include "../support/test_scenarios.hpp"
 
+#include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
 
 namespace hvisim {
@@ -61,7 +61,8 @@ TEST(Bodies, SphereVolumeAndPlateLayersMatchTheScenario) {
   EXPECT_NEAR(static_cast<double>(bodies[0].positions_m.size()) * v_cell / sphere_volume, 1.0, 0.03);
   // 0.6 mm / (r0 / sqrt 2) = 5.66 -> 6 layers.
   EXPECT_NEAR(bodies[1].rear_z_m - bodies[1].front_z_m, 6 * 0.15e-3 / std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(static_cast<double>(bodies[1].positions_m.size()) * v_cell / (12e-3 * 12e-3 * 6 * 0.15e-3 / std::sqrt(2.0)),
+  EXPECT_NEAR(static_cast<double>(bodies[1].positions_m.size()) * v_cell /
+                  (12e-3 * 12e-3 * 6 * 0.15e-3 / std::sqrt(2.0)),
               1.0, 0.03);
 }
 

@@ -8,33 +8,15 @@ hvisim_add_gtest(io_tests
 add_executable(write_test_series write_test_series.cpp)
 target_link_libraries(write_test_series PRIVATE hvisim_io hvisim_warnings)
 
-# The Python checks need h5py and numpy: prefer an interpreter that has them (a pyenv python on
-# PATH may not see Debian's python3-h5py). Without one the tests report SKIP (exit code 77).
-find_package(Python3 COMPONENTS Interpreter)
-set(_hvisim_io_python "")
-foreach(_candidate IN ITEMS ${Python3_EXECUTABLE} /usr/bin/python3)
-  if(NOT _hvisim_io_python AND EXISTS "${_candidate}")
-    execute_process(COMMAND "${_candidate}" -c "import h5py, numpy" RESULT_VARIABLE _status
-                    OUTPUT_QUIET ERROR_QUIET)
-    if(_status EQUAL 0)
-      set(_hvisim_io_python "${_candidate}")
-    endif()
-  endif()
-endforeach()
-if(NOT _hvisim_io_python)
-  set(_hvisim_io_python "${Python3_EXECUTABLE}")
-endif()
-set(HVISIM_IO_PYTHON "${_hvisim_io_python}" CACHE FILEPATH "Python with h5py and numpy for the io checks")
-
-if(HVISIM_IO_PYTHON)
+if(HVISIM_PYTHON)
   add_test(NAME io.snapshot_format_h5py
-           COMMAND "${HVISIM_IO_PYTHON}" ${CMAKE_CURRENT_SOURCE_DIR}/check_snapshot.py
+           COMMAND "${HVISIM_PYTHON}" ${CMAKE_CURRENT_SOURCE_DIR}/check_snapshot.py
                    --writer $<TARGET_FILE:write_test_series>)
   set_tests_properties(io.snapshot_format_h5py PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 120)
 
   # pvpython is looked up when the test runs, so the suite never depends on ParaView.
   add_test(NAME io.snapshot_opens_in_paraview
-           COMMAND "${HVISIM_IO_PYTHON}" ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py
+           COMMAND "${HVISIM_PYTHON}" ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py
                    --writer $<TARGET_FILE:write_test_series>)
   set_tests_properties(io.snapshot_opens_in_paraview PROPERTIES LABELS unit SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

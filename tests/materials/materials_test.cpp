@@ -2,8 +2,8 @@
 #include "materials/materials.hpp"
 #include "materials/model_parameters.hpp"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 namespace hvisim {
 namespace {
@@ -48,7 +48,8 @@ TEST(ModelParameters, DerivationMatchesTheLatticeFormulas) {
   EXPECT_DOUBLE_EQ(p.sigma_m * std::pow(2.0, 1.0 / 6.0), r0);
   EXPECT_DOUBLE_EQ(p.failure_strain, kDefaultFailureStrain);
   // Bulk sound speed of the lattice, c_B = r0 sqrt(2k / 3m), equals the material's c0.
-  EXPECT_NEAR(r0 * std::sqrt(2 * p.stiffness_N_per_m / (3 * p.mass_kg)), al.bulk_sound_speed_m_per_s, 1e-9 * 5240);
+  EXPECT_NEAR(r0 * std::sqrt(2 * p.stiffness_N_per_m / (3 * p.mass_kg)), al.bulk_sound_speed_m_per_s,
+              1e-9 * 5240);
   // The worked example of the physics notes: a = 0.2 mm, K ~ 74 GPa -> k ~ 1.6e7 N/m, m ~ 1.5e-8 kg.
   EXPECT_NEAR(p.stiffness_N_per_m, 1.6e7, 0.1e7);
   EXPECT_NEAR(p.mass_kg, 1.53e-8, 0.02e-8);

@@ -1,0 +1,33 @@
+// The subcommands of the hvisim executable. Each returns the process exit code:
+// 0 success, 2 bad input, 3 the run failed.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hvisim {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRunFailed = 3;
+
+struct RunOptions {
+  std::filesystem::path scenario;
+  std::optional<std::filesystem::path> output_dir;
+  int threads = 0;                     // 0: scenario's run.threads, then the OpenMP default
+  std::vector<std::string> overrides;  // --set key.path=value
+  bool quiet = false;
+};
+
+struct CheckOptions {
+  std::filesystem::path scenario;
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+
+int run_command(const RunOptions& options);
+int check_command(const CheckOptions& options);
+
+}  // namespace hvisim

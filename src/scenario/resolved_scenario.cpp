@@ -1,0 +1,146 @@
+// Writing a Scenario back as TOML, with every value in SI and its unit in a comment
+// (the scenario.resolved.toml of a run).
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "core/units.hpp"
+#include "scenario/scenario_loader.hpp"
+
+namespace hvisim {
+namespace {
+
+// Shortest round-trip text of a double, always with a '.' or an exponent so that TOML reads a float.
+std::string toml_float(double value) {
+  std::string text = fmt::format("{}", value);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
+// A TOML basic string.
+std::string toml_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+class ResolvedWriter {
+ public:
+  void header(std::string_view text) { out_ += fmt::format("\n{}\n", text); }
+  void comment(std::string_view text) { out_ += fmt::format("# {}\n", text); }
+  void line(std::string_view key, std::string_view value, std::string_view comment) {
+    out_ += fmt::format("{} = {}  # {}\n", key, value, comment);
+  }
+  void quantity(std::string_view key, double value_si, units::Dimension dimension,
+                std::string_view note = {}) {
+    const std::string unit = dimension == units::kDimensionless ? "dimensionless" : units::si_unit(dimension);
+    line(key, toml_float(value_si), note.empty() ? unit : fmt::format("{} ({})", unit, note));
+  }
+  void angle(std::string_view key, double value_rad) {
+    quantity(key, value_rad, units::kAngle, fmt::format("{:.6g} deg", value_rad * 180.0 / std::numbers::pi));
+  }
+  void text(std::string_view key, std::string_view value, std::string_view comment) {
+    line(key, toml_string(value), comment);
+  }
+  std::string result() && { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+std::string_view shape_name(ProjectileShape shape) {
+  switch (shape) {
+    case ProjectileShape::sphere:
+      return "sphere";
+    case ProjectileShape::cylinder:
+      return "cylinder";
+    case ProjectileShape::cuboid:
+      return "cuboid";
+  }
+  return "sphere";
+}
+
+void write_projectile(const ProjectileSpec& projectile, ResolvedWriter& writer) {
+  writer.header("[projectile]");
+  writer.text("shape", shape_name(projectile.shape), "sphere | cylinder | cuboid");
+  if (projectile.shape != ProjectileShape::cuboid)
+    writer.quantity("diameter", projectile.diameter_m, units::kLength);
+  if (projectile.shape == ProjectileShape::cylinder)
+    writer.quantity("length", projectile.length_m, units::kLength);
+  if (projectile.shape == ProjectileShape::cuboid)
+    writer.line("size",
+                fmt::format("[{}, {}, {}]", toml_float(projectile.size_m[0]),
+                            toml_float(projectile.size_m[1]), toml_float(projectile.size_m[2])),
+                "m, edges along x, y, z");
+  writer.text("material", projectile.material, "built-in material");
+  writer.quantity("speed", projectile.speed_m_per_s, units::kSpeed);
+  writer.angle("obliquity", projectile.obliquity_rad);
+  writer.angle("pitch", projectile.pitch_rad);
+}
+
+void write_plate(const PlateSpec& plate, bool is_first, ResolvedWriter& writer) {
+  writer.header("[[plate]]");
+  writer.quantity("thickness", plate.thickness_m, units::kLength);
+  writer.quantity("width", plate.width_m, units::kLength);
+  writer.text("material", plate.material, "built-in material");
+  writer.quantity("gap", plate.gap_m, units::kLength, is_first ? "not used for the first plate" : "");
+  writer.text("edge", plate.edge == PlateEdge::clamped ? "clamped" : "free", "free | clamped");
+}
+
+void write_model(const ModelSpec& model, ResolvedWriter& writer) {
+  writer.header("[model]");
+  writer.text("method", "dem", "dem");
+  writer.quantity("spacing", model.spacing_m, units::kLength);
+  writer.text("lattice", model.lattice == LatticeType::hcp ? "hcp" : "fcc", "fcc | hcp");
+  if (model.stiffness_N_per_m) writer.quantity("stiffness", *model.stiffness_N_per_m, units::kStiffness);
+  if (model.epsilon_J) writer.quantity("epsilon", *model.epsilon_J, units::kEnergy);
+  if (model.sigma_m) writer.quantity("sigma", *model.sigma_m, units::kLength);
+  if (model.failure_strain) writer.quantity("failure_strain", *model.failure_strain, units::kDimensionless);
+  if (model.mass_kg) writer.quantity("mass", *model.mass_kg, units::kMass);
+  writer.quantity("skin_fraction", model.skin_fraction, units::kDimensionless, "of the spacing");
+  writer.quantity("dt_safety", model.dt_safety, units::kDimensionless);
+  writer.quantity("max_step_fraction", model.max_step_fraction, units::kDimensionless,
+                  "of the spacing per step");
+}
+
+void write_run(const RunSpec& run, ResolvedWriter& writer) {
+  writer.header("[run]");
+  writer.quantity("end_time", run.end_time_s, units::kTime);
+  if (run.dt_s) {
+    writer.quantity("dt", *run.dt_s, units::kTime);
+  } else {
+    writer.text("dt", "auto", "chosen from the stability limits");
+  }
+  writer.quantity("snapshot_every", run.snapshot_every_s, units::kTime);
+  writer.quantity("energy_every", run.energy_every_s, units::kTime,
+                  run.energy_every_s == 0.0 ? "0 = automatic" : "");
+  writer.line("threads", fmt::format("{}", run.threads), run.threads == 0 ? "0 = OpenMP default" : "threads");
+}
+
+}  // namespace
+
+std::string resolved_scenario_toml(const Scenario& scenario) {
+  ResolvedWriter writer;
+  writer.comment("Resolved scenario: every value hvisim uses, in SI units.");
+  if (!scenario.source_file.empty())
+    writer.comment(fmt::format("Read from {}", scenario.source_file.string()));
+  write_projectile(scenario.projectile, writer);
+  for (std::size_t i = 0; i < scenario.plates.size(); ++i) write_plate(scenario.plates[i], i == 0, writer);
+  write_model(scenario.model, writer);
+  write_run(scenario.run, writer);
+  writer.header("[output]");
+  writer.text("dir", scenario.output.dir.string(), "folder for the run's files");
+  return std::move(writer).result();
+}
+
+}  // namespace hvisim

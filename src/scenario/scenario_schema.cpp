@@ -1,0 +1,58 @@
+// The allowed sections and keys of a scenario file.
+#include "scenario/scenario_schema.hpp"
+
+#include <array>
+
+#include <fmt/format.h>
+
+namespace hvisim {
+namespace {
+
+constexpr std::array<std::string_view, 8> kProjectileKeys{"shape",    "diameter", "length",    "size",
+                                                          "material", "speed",    "obliquity", "pitch"};
+constexpr std::array<std::string_view, 5> kPlateKeys{"thickness", "width", "material", "gap", "edge"};
+constexpr std::array<std::string_view, 11> kModelKeys{
+    "method",         "spacing", "lattice",       "stiffness", "epsilon",          "sigma",
+    "failure_strain", "mass",    "skin_fraction", "dt_safety", "max_step_fraction"};
+constexpr std::array<std::string_view, 5> kRunKeys{"end_time", "dt", "snapshot_every", "energy_every",
+                                                   "threads"};
+constexpr std::array<std::string_view, 1> kOutputKeys{"dir"};
+
+constexpr std::array kSections{
+    SectionSchema{"projectile", false, true, false, kProjectileKeys},
+    SectionSchema{"plate", true, true, false, kPlateKeys},
+    SectionSchema{"model", false, true, false, kModelKeys},
+    SectionSchema{"run", false, true, false, kRunKeys},
+    SectionSchema{"output", false, false, false, kOutputKeys},
+    SectionSchema{"derived", false, false, true, {}},
+};
+
+constexpr std::array<std::string_view, kSections.size()> kSectionNames{"projectile", "plate",  "model",
+                                                                       "run",        "output", "derived"};
+
+}  // namespace
+
+std::span<const SectionSchema> scenario_sections() { return kSections; }
+
+const SectionSchema* find_section(std::string_view name) {
+  for (const auto& section : kSections)
+    if (section.name == name) return &section;
+  return nullptr;
+}
+
+std::string section_header(const SectionSchema& section) {
+  return section.is_array_of_tables ? fmt::format("[[{}]]", section.name) : fmt::format("[{}]", section.name);
+}
+
+std::span<const std::string_view> section_names() { return kSectionNames; }
+
+std::string join_names(std::span<const std::string_view> names) {
+  std::string out;
+  for (const std::string_view name : names) {
+    if (!out.empty()) out += ", ";
+    out += name;
+  }
+  return out;
+}
+
+}  // namespace hvisim

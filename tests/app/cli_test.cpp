@@ -1,0 +1,164 @@
+// The hvisim executable end to end: exit codes, outputs of a run, determinism across threads.
+#include "scenario/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace hvisim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result run_hvisim(const std::string& args) {
+  const std::string cmd = std::string(HVISIM_BINARY) + " " + args + " 2>&1";
+  Result r{-1, ""};
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hvisim_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// 1.6 mm sphere through a 0.4 mm plate at 4 km/s, 0.2 mm spacing: about 2,500 particles.
+constexpr const char* kTinyScenario = R"(
+[projectile]
+diameter = "1.6 mm"
+material = "Al2017-T4"
+speed = "4 km/s"
+
+[[plate]]
+thickness = "0.4 mm"
+width = "4 mm"
+material = "Al6061-T6"
+
+[model]
+spacing = "0.2 mm"
+
+[run]
+end_time = "0.3 us"
+snapshot_every = "0.1 us"
+)";
+
+fs::path write_scenario(const fs::path& dir, const std::string& text) {
+  const fs::path file = dir / "scenario.toml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(Cli, VersionAndHelp) {
+  Result r = run_hvisim("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("hvisim 0."), std::string::npos);
+  r = run_hvisim("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("run"), std::string::npos);
+  EXPECT_NE(r.output.find("check"), std::string::npos);
+}
+
+TEST(Cli, UnknownSubcommandOrOptionIsBadInput) {
+  EXPECT_EQ(run_hvisim("fly").exit_code, 2);
+  EXPECT_EQ(run_hvisim("run").exit_code, 2);
+  EXPECT_EQ(run_hvisim("check --no-such-flag x.toml").exit_code, 2);
+}
+
+TEST(Cli, CheckDescribesTheRunAsJson) {
+  const Result r =
+      run_hvisim("check --json " + std::string(HVISIM_SOURCE_DIR) + "/examples/sphere_on_plate.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json d = nlohmann::json::parse(r.output);
+  EXPECT_GT(d["particles"].get<double>(), 5e4);
+  EXPECT_EQ(d["bodies"].size(), 2u);
+  EXPECT_EQ(d["bodies"][0]["material"], "Al2017-T4");
+  EXPECT_GT(d["dt_s"].get<double>(), 0.0);
+  EXPECT_GT(d["steps"].get<double>(), 1000);
+  EXPECT_GT(d["memory_estimate_bytes"].get<double>(), 0.0);
+  for (const char* key : {"stiffness_N_per_m", "epsilon_J", "failure_strain", "particle_mass_kg"})
+    EXPECT_TRUE(d["materials"][0].contains(key)) << key;
+}
+
+TEST(Cli, BadScenarioExitsWithTwoNamesTheProblemAndStartsNothing) {
+  const fs::path dir = fresh_dir("bad");
+  std::string text = kTinyScenario;
+  const std::string good = "speed = \"4 km/s\"";
+  text.replace(text.find(good), good.size(), "speed = \"4 mm\"");
+  const fs::path file = write_scenario(dir, text);
+  const Result r = run_hvisim("run " + file.string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("projectile.speed"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(run_hvisim("check " + (dir / "missing.toml").string()).exit_code, 2);
+}
+
+TEST(Cli, RunWritesEveryOutputAndIsBitwiseIdenticalOnOneAndTwoThreads) {
+  const fs::path dir = fresh_dir("run");
+  const fs::path file = write_scenario(dir, kTinyScenario);
+  std::string checksum[2];
+  for (int threads : {1, 2}) {
+    const fs::path out = dir / ("out" + std::to_string(threads));
+    const Result r =
+        run_hvisim("run " + file.string() + " -q -j " + std::to_string(threads) + " -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+    for (const char* key : {"particles", "bonds_initial", "bonds_broken", "steps", "dt_s", "simulated_time_s",
+                            "wall_time_s", "threads", "particle_steps_per_second", "energy_initial_J",
+                            "energy_max_relative_drift", "momentum_relative_error", "state_checksum"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_EQ(s["threads"], threads);
+    EXPECT_LT(s["energy_max_relative_drift"].get<double>(), 1e-3);
+    EXPECT_LT(s["momentum_relative_error"].get<double>(), 1e-9);
+    checksum[threads - 1] = s["state_checksum"];
+
+    const std::string energy = read_file(out / "energy.csv");
+    EXPECT_EQ(energy.rfind("time_s,kinetic_J,pair_J,bond_J,broken_J,total_J,", 0), 0u);
+    EXPECT_GT(std::count(energy.begin(), energy.end(), '\n'), 10);
+    EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshots.xdmf"));
+    EXPECT_TRUE(fs::exists(out / "snapshots" / "snapshot_000003.h5"));
+
+    // The resolved scenario reads back as the same scenario.
+    const Scenario original = load_scenario_file(file);
+    const Scenario resolved = load_scenario_file(out / "scenario.resolved.toml");
+    EXPECT_EQ(resolved.model.spacing_m, original.model.spacing_m);
+    EXPECT_EQ(resolved.projectile.speed_m_per_s, original.projectile.speed_m_per_s);
+    EXPECT_EQ(resolved.plates[0].thickness_m, original.plates[0].thickness_m);
+  }
+  EXPECT_EQ(checksum[0], checksum[1]);
+}
+
+TEST(Cli, SetOverridesAScenarioValue) {
+  const fs::path dir = fresh_dir("set");
+  const fs::path file = write_scenario(dir, kTinyScenario);
+  const Result r = run_hvisim("check --json " + file.string() + " --set model.failure_strain=0.08");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(r.output)["materials"][0]["failure_strain"].get<double>(), 0.08);
+  EXPECT_EQ(run_hvisim("check " + file.string() + " --set model.spacingg=1mm").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace hvisim
