@@ -72,7 +72,8 @@ std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborL
       double kick_J = 0;  // dK_i of the header: what the broken force would have added
       if (!s.fixed[i] && half_dt_s > 0) {
         const double m = table.mass_kg[static_cast<std::size_t>(mi)], c = half_dt_s / m;
-        const double ux = s.vx_m_per_s[i] + c * fx, uy = s.vy_m_per_s[i] + c * fy, uz = s.vz_m_per_s[i] + c * fz;
+        const double ux = s.vx_m_per_s[i] + c * fx, uy = s.vy_m_per_s[i] + c * fy,
+                     uz = s.vz_m_per_s[i] + c * fz;
         const double wx = ux + c * broken_fx, wy = uy + c * broken_fy, wz = uz + c * broken_fz;
         kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
       }

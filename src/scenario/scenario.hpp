@@ -28,6 +28,8 @@ struct ProjectileSpec {
   double speed_m_per_s = 0.0;
   double obliquity_rad = 0.0;  // angle between velocity and the plate normal
   double pitch_rad = 0.0;      // tilt of the projectile's own axis from the flight direction
+
+  friend bool operator==(const ProjectileSpec&, const ProjectileSpec&) = default;
 };
 
 struct PlateSpec {
@@ -36,6 +38,8 @@ struct PlateSpec {
   std::string material;
   double gap_m = 0.0;  // free space from the previous plate's rear face
   PlateEdge edge = PlateEdge::free;
+
+  friend bool operator==(const PlateSpec&, const PlateSpec&) = default;
 };
 
 // Model keys. Every optional override replaces the value derived from the
@@ -52,6 +56,8 @@ struct ModelSpec {
   double skin_fraction = 0.3;               // Verlet skin, as a fraction of r0
   double dt_safety = 0.05;                  // dt <= dt_safety * sqrt(m / k_max)
   double max_step_fraction = 0.01;          // dt <= max_step_fraction * r0 / v_max
+
+  friend bool operator==(const ModelSpec&, const ModelSpec&) = default;
 };
 
 struct RunSpec {
@@ -60,10 +66,14 @@ struct RunSpec {
   double snapshot_every_s = 0.0;
   double energy_every_s = 0.0;  // 0 = automatic (about 200 rows per run)
   int threads = 0;              // 0 = OpenMP default
+
+  friend bool operator==(const RunSpec&, const RunSpec&) = default;
 };
 
 struct OutputSpec {
-  std::filesystem::path dir;  // absolute, or relative to the working directory
+  std::filesystem::path dir;  // absolute (relative paths in a file are resolved against the file's folder)
+
+  friend bool operator==(const OutputSpec&, const OutputSpec&) = default;
 };
 
 struct Scenario {
@@ -73,6 +83,8 @@ struct Scenario {
   ModelSpec model;
   RunSpec run;
   OutputSpec output;
+
+  friend bool operator==(const Scenario&, const Scenario&) = default;
 };
 
 }  // namespace hvisim
