@@ -1,0 +1,25 @@
+// The pictures of a run: runs scripts/figures/make_figures.py RUN_DIR with a Python that has
+// matplotlib, h5py and numpy. Pictures are optional: any problem is reported, never thrown.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace hvisim::analysis {
+
+struct FigureOutcome {
+  bool made = false;
+  std::string message;  // why not, or where they are
+};
+
+// The script: $HVISIM_FIGURES_SCRIPT if set, else the one in the source tree this was built from.
+std::filesystem::path figures_script();
+
+// The first of /usr/bin/python3 and python3 on PATH that imports matplotlib, h5py and numpy.
+std::optional<std::string> figures_python();
+
+// Writes RUN_DIR/figures/*.png; the script's output goes to RUN_DIR/figures/make_figures.log.
+FigureOutcome make_figures(const std::filesystem::path& run_dir);
+
+}  // namespace hvisim::analysis
