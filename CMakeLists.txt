@@ -11,6 +11,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HVISIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HVISIM_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see docs/robustness.md)" OFF)
+
+# Fuzzing instruments every target (coverage feedback, ASan, UBSan); tests/fuzz links the fuzzer itself.
+if(HVISIM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HVISIM_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++-14 (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -31,6 +42,8 @@ add_subdirectory(src/scenario)
 add_subdirectory(src/geometry)
 add_subdirectory(src/dem)
 add_subdirectory(src/io)
+add_subdirectory(src/analysis)
+add_subdirectory(src/checkpoint)
 add_subdirectory(src/app)
 
 if(HVISIM_BUILD_TESTS)
@@ -38,4 +51,9 @@ if(HVISIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(HVISIM_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

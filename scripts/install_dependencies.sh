@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hvisim needs to build, test and check its outputs.
 # Does nothing when they are all present; otherwise runs apt-get (as root, or through sudo).
+#   --fuzz  also clang-14 with libFuzzer and its OpenMP runtime, for the fuzz build (scripts/test.sh --long)
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,10 @@ packages=(
   libgtest-dev libgmock-dev
   python3 python3-numpy python3-h5py
 )
+# The sanitizer build needs nothing more: g++ brings libasan and libubsan.
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

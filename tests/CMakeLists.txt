@@ -13,7 +13,10 @@ function(hvisim_add_gtest name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Passive OpenMP waits: tests run two at a time on two cores, and spinning threads
+  # of one test would starve the other.
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -40,4 +43,6 @@ add_subdirectory(scenario)
 add_subdirectory(geometry)
 add_subdirectory(dem)
 add_subdirectory(io)
+add_subdirectory(checkpoint)
 add_subdirectory(app)
+add_subdirectory(analysis)

@@ -20,6 +20,9 @@ int check_command(const CheckOptions& options) {
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
+  } catch (const std::exception& e) {  // std::bad_alloc from build_system: a scene too large for memory
+    fmt::print(stderr, "error: cannot prepare the run: {}\n", e.what());
+    return kExitRunFailed;
   }
 }
 

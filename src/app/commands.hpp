@@ -13,8 +13,12 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitRunFailed = 3;
 
+// Exit codes 128 + signal number report a run stopped by SIGINT/SIGTERM after writing a checkpoint.
+inline constexpr int kExitInterruptedBase = 128;
+
 struct RunOptions {
-  std::filesystem::path scenario;
+  std::filesystem::path scenario;                   // empty when resuming
+  std::optional<std::filesystem::path> resume_dir;  // --resume RUN_DIR
   std::optional<std::filesystem::path> output_dir;
   int threads = 0;                     // 0: scenario's run.threads, then the OpenMP default
   std::vector<std::string> overrides;  // --set key.path=value

@@ -1,8 +1,11 @@
 // hvisim: command-line entry point. Parses arguments and hands over to a subcommand.
+#include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 
 #include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
+#include <optional>
 
 int main(int argc, char** argv) {
   using namespace hvisim;
@@ -13,7 +16,10 @@ int main(int argc, char** argv) {
   RunOptions run;
   std::string run_output;
   CLI::App* run_cmd = app.add_subcommand("run", "Simulate a scenario and write its outputs");
-  run_cmd->add_option("scenario", run.scenario, "Scenario file (TOML)")->required();
+  std::string resume_dir;
+  run_cmd->add_option("scenario", run.scenario, "Scenario file (TOML)");
+  run_cmd->add_option("--resume", resume_dir, "Continue the run in RUN_DIR from its newest checkpoint")
+      ->excludes(run_cmd->get_option("scenario"));
   run_cmd->add_option("-o,--output", run_output, "Output folder (default: the scenario's output.dir)");
   run_cmd->add_option("-j,--threads", run.threads, "OpenMP threads (default: run.threads, then all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -26,6 +32,23 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--set", check.overrides, "Override a scenario value: key.path=value (repeatable)");
   check_cmd->add_flag("--json", check.json, "Print JSON instead of text");
 
+  AnalyzeOptions analyze;
+  std::optional<double> analyze_time_s;
+  CLI::App* analyze_cmd =
+      app.add_subcommand("analyze", "Analyse a finished run: fragments, hole, debris cloud, pictures");
+  analyze_cmd
+      ->add_option("run_dir", analyze.run_dir, "Run folder (has scenario.resolved.toml and snapshots/)")
+      ->required();
+  analyze_cmd->add_option("--time", analyze_time_s,
+                          "Analyse the snapshot nearest this time (s; default: the last)");
+  analyze_cmd
+      ->add_option("--proximity", analyze.proximity_factor,
+                   "Also join particles closer than F r0 into one fragment (as experiments count them)")
+      ->check(CLI::NonNegativeNumber);
+  analyze_cmd->add_flag(
+      "--no-figures", [&](std::int64_t) { analyze.figures = false; }, "Skip the pictures");
+  analyze_cmd->add_flag("-q,--quiet", analyze.quiet, "Print nothing but errors");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -35,7 +58,20 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   if (!run_output.empty()) run.output_dir = run_output;
+  if (!resume_dir.empty()) run.resume_dir = resume_dir;
+  if (*run_cmd && run.scenario.empty() && !run.resume_dir) {
+    fmt::print(stderr, "hvisim run: give a SCENARIO file, or --resume RUN_DIR\n");
+    return kExitBadInput;
+  }
+  if (*run_cmd && run.resume_dir && (!run.overrides.empty() || run.output_dir)) {
+    fmt::print(stderr,
+               "hvisim run --resume: a resumed run continues its own scenario and folder; "
+               "--set and -o are not allowed\n");
+    return kExitBadInput;
+  }
   if (*run_cmd) return run_command(run);
   if (*check_cmd) return check_command(check);
+  analyze.time_s = analyze_time_s;
+  if (*analyze_cmd) return analyze_command(analyze);
   return kExitBadInput;
 }

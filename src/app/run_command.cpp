@@ -1,183 +1,229 @@
-// `hvisim run`: simulate a scenario and write its outputs:
-//   scenario.resolved.toml, energy.csv, snapshots/ (HDF5 + XDMF), summary.json.
+// `hvisim run SCENARIO` and `hvisim run --resume RUN_DIR`: set up a run session
+// (fresh, or from the newest readable checkpoint), run it, and report:
+//   scenario.resolved.toml, energy.csv, snapshots/ (HDF5 + XDMF), checkpoints/, summary.json.
+#include "app/analysis_output.hpp"
 #include "app/commands.hpp"
-#include "app/prepared_run.hpp"
 #include "app/progress.hpp"
 #include "app/run_report.hpp"
-#include "dem/simulation.hpp"
+#include "app/run_session.hpp"
 #include "io/atomic_file.hpp"
-#include "io/energy_log.hpp"
-#include "io/snapshot_writer.hpp"
+#include "io/output_dir.hpp"
 #include "scenario/scenario_loader.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 
 namespace hvisim {
 namespace {
 
-io::SnapshotFrame frame_of(const Simulation& sim, std::vector<std::int32_t>& intact_scratch) {
-  const ParticleState& s = sim.state();
-  intact_scratch.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) intact_scratch[i] = sim.bonds().intact_count(i);
-  io::SnapshotFrame f;
-  f.time_s = sim.time_s();
-  f.step = sim.steps_done();
-  f.count = s.size();
-  f.id = s.id.data();
-  f.x_m = s.x_m.data();
-  f.y_m = s.y_m.data();
-  f.z_m = s.z_m.data();
-  f.vx_m_per_s = s.vx_m_per_s.data();
-  f.vy_m_per_s = s.vy_m_per_s.data();
-  f.vz_m_per_s = s.vz_m_per_s.data();
-  f.x0_m = s.x0_m.data();
-  f.y0_m = s.y0_m.data();
-  f.z0_m = s.z0_m.data();
-  f.body = s.body.data();
-  f.material = s.material.data();
-  f.intact_bonds = intact_scratch.data();
-  return f;
+namespace fs = std::filesystem;
+
+std::vector<std::string> body_names_of(const BuiltSystem& system) {
+  std::vector<std::string> names;
+  for (const BodySummary& b : system.bodies) names.push_back(b.name);
+  return names;
 }
 
-io::EnergyRow row_of(const EnergyAudit& a) {
-  return {a.time_s,  a.kinetic_J,     a.pair_J,        a.bond_J,        a.broken_J,
-          a.total_J, a.px_kg_m_per_s, a.py_kg_m_per_s, a.pz_kg_m_per_s, a.bonds_intact};
+std::vector<std::string> material_names_of(const BuiltSystem& system) {
+  std::vector<std::string> names;
+  for (const ParticleModel& m : system.materials) names.push_back(m.material);
+  return names;
 }
 
-double momentum_norm(const EnergyAudit& a) {
-  return std::sqrt(a.px_kg_m_per_s * a.px_kg_m_per_s + a.py_kg_m_per_s * a.py_kg_m_per_s +
-                   a.pz_kg_m_per_s * a.pz_kg_m_per_s);
-}
-
-double momentum_difference(const EnergyAudit& a, const EnergyAudit& b) {
-  const double dx = a.px_kg_m_per_s - b.px_kg_m_per_s, dy = a.py_kg_m_per_s - b.py_kg_m_per_s,
-               dz = a.pz_kg_m_per_s - b.pz_kg_m_per_s;
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-int simulate(PreparedRun& p, const RunOptions& options) {
-  namespace fs = std::filesystem;
-  const fs::path dir = options.output_dir ? *options.output_dir : p.scenario.output.dir;
-  fs::create_directories(dir / "snapshots");
-
-  const int threads = options.threads > 0 ? options.threads : p.scenario.run.threads;
+int apply_threads(int requested, const Scenario& scenario) {
+  const int threads = requested > 0 ? requested : scenario.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
-  const int threads_used = omp_get_max_threads();
+  return omp_get_max_threads();
+}
 
+// A new run: resolved scenario, initial energy row, snapshot and checkpoint.
+void start_fresh(RunSession& s, const fs::path& scenario_file) {
+  PreparedRun& p = s.prepared;
   const nlohmann::json description = describe_run(p.scenario, p.system, p.plan);
-  io::write_file_atomically(dir / "scenario.resolved.toml",
-                            resolved_scenario_toml(p.scenario) + "\n" + describe_run_toml(description));
-  if (!options.quiet)
-    fmt::print(stderr, "hvisim run {} -> {}\n{}threads {}\n", options.scenario.string(), dir.string(),
-               describe_run_text(description), threads_used);
+  io::write_file_atomically(s.dir / "scenario.resolved.toml",
+                            s.resolved_scenario_toml + "\n" + describe_run_toml(description));
+  if (!s.quiet)
+    fmt::print(stderr, "hvisim run {} -> {}\n{}", scenario_file.string(), s.dir.string(),
+               describe_run_text(description));
+  s.sim.emplace(std::move(p.system.state), std::move(p.system.bonds), p.system.table, p.plan.dt_s,
+                p.scenario.model.skin_fraction);
+  s.snapshots.emplace(s.dir / "snapshots", s.body_names, material_names_of(p.system));
+  s.energy_log.emplace(s.dir / "energy.csv");
+  const EnergyAudit initial = s.sim->audit();
+  s.statistics.initial_energy_J = initial.total_J;
+  s.statistics.initial_momentum_kg_m_per_s = {initial.px_kg_m_per_s, initial.py_kg_m_per_s,
+                                              initial.pz_kg_m_per_s};
+  s.statistics.min_pair_distance_m = initial.min_pair_distance_m;
+  s.energy_log->append(energy_row(initial));
+  SnapshotScratch scratch;
+  s.snapshots->write(snapshot_frame(*s.sim, scratch));
+  checkpoint_session(s);  // so that there is always a last good checkpoint
+}
 
-  std::vector<std::string> body_names, material_names;
-  for (const BodySummary& b : p.system.bodies) body_names.push_back(b.name);
-  for (const ParticleModel& m : p.system.materials) material_names.push_back(m.material);
-
-  Simulation sim(std::move(p.system.state), std::move(p.system.bonds), p.system.table, p.plan.dt_s,
-                 p.scenario.model.skin_fraction);
-  io::SnapshotSeries snapshots(dir / "snapshots", body_names, material_names);
-  io::EnergyLog energy_log(dir / "energy.csv");
-  std::vector<std::int32_t> intact_scratch;
-
-  const EnergyAudit initial = sim.audit();
-  energy_log.append(row_of(initial));
-  snapshots.write(frame_of(sim, intact_scratch));
-  double max_drift = 0.0, max_momentum_error = 0.0, min_pair_distance_m = initial.min_pair_distance_m;
-  const double p0 = momentum_norm(initial);
-
-  Progress progress(p.plan.steps, p.plan.total_time_s, options.quiet);
-  const auto wall_start = std::chrono::steady_clock::now();
-  for (std::int64_t step = 1; step <= p.plan.steps; ++step) {
-    const bool last = step == p.plan.steps;
-    const bool measure = last || step % p.plan.energy_every_steps == 0;
-    sim.step(measure);
-    if (measure) {
-      const EnergyAudit a = sim.audit();
-      if (!std::isfinite(a.total_J)) {
-        fmt::print(stderr, "\nerror: non-finite energy at step {} (t = {:.4g} us): time step too large?\n",
-                   step, sim.time_s() * 1e6);
-        return kExitRunFailed;
-      }
-      energy_log.append(row_of(a));
-      max_drift = std::max(max_drift, std::abs(a.total_J - initial.total_J) / std::abs(initial.total_J));
-      max_momentum_error = std::max(max_momentum_error, momentum_difference(a, initial) / p0);
-      min_pair_distance_m = std::min(min_pair_distance_m, a.min_pair_distance_m);
+// The newest checkpoint in dir that reads back; a damaged newer one (a crash while
+// writing it) is reported and skipped.
+Checkpoint newest_readable_checkpoint(const fs::path& dir, fs::path& used) {
+  const auto files = list_checkpoints(dir / "checkpoints");
+  if (files.empty())
+    throw CheckpointError(fmt::format("no checkpoint in {}", (dir / "checkpoints").string()));
+  for (const fs::path& file : files) {
+    try {
+      Checkpoint c = read_checkpoint(file);
+      used = file;
+      return c;
+    } catch (const CheckpointError& e) {
+      fmt::print(stderr, "warning: skipping {}\n", e.what());
     }
-    if (last || step % p.plan.snapshot_every_steps == 0) snapshots.write(frame_of(sim, intact_scratch));
-    progress.update(step, sim.time_s());
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  progress.finish(sim.steps_done(), sim.time_s());
+  throw CheckpointError(fmt::format("no readable checkpoint in {}", (dir / "checkpoints").string()));
+}
 
+// A resumed run: everything from the checkpoint; the scenario is the one stored in it.
+void resume(RunSession& s) {
+  fs::path file;
+  Checkpoint c = newest_readable_checkpoint(s.dir, file);
+  s.prepared.scenario = load_scenario_string(c.resolved_scenario_toml, file.string(), {}, s.dir);
+  s.prepared.scenario.output.dir = s.dir;
+  s.prepared.system = build_system(s.prepared.scenario);
+  s.prepared.plan = plan_run(s.prepared.scenario, s.prepared.system);
+  if (c.state.size() != s.prepared.system.state.size())
+    throw CheckpointError(fmt::format("{} holds {} particles but its scenario builds {}", file.string(),
+                                      c.state.size(), s.prepared.system.state.size()));
+  s.resolved_scenario_toml = c.resolved_scenario_toml;
+  s.body_names = body_names_of(s.prepared.system);
+  const PreparedRun& p = s.prepared;
+  if (!s.quiet)
+    fmt::print(stderr, "hvisim run --resume {}: continuing from step {} of {} (t = {:.4g} us, {})\n",
+               s.dir.string(), c.step, p.plan.steps, c.time_s * 1e6, file.filename().string());
+  s.sim.emplace(std::move(c.state), std::move(c.bonds), p.system.table, p.plan.dt_s,
+                p.scenario.model.skin_fraction, c.step, c.broken_slots);
+  s.statistics = c.statistics;
+  s.snapshots.emplace(s.dir / "snapshots", s.body_names, material_names_of(p.system));
+  s.snapshots->resume_after(c.snapshot_times_s,
+                            std::vector<std::size_t>(c.snapshot_counts.begin(), c.snapshot_counts.end()));
+  s.energy_log.emplace(io::EnergyLog::continue_after(s.dir / "energy.csv", c.time_s));
+  s.last_checkpoint = file;
+}
+
+void write_summary(const RunSession& s, const RunOptions& options, int threads) {
+  const Simulation& sim = *s.sim;
+  const RunStatistics& st = s.statistics;
   const EnergyAudit final_audit = sim.audit();
   nlohmann::json summary;
   summary["hvisim_version"] = HVISIM_VERSION;
-  summary["scenario"] = fs::absolute(options.scenario).string();
+  summary["scenario"] = options.resume_dir ? (s.dir / "scenario.resolved.toml").string()
+                                           : fs::absolute(options.scenario).string();
   summary["particles"] = sim.state().size();
-  summary["bonds_initial"] = p.system.bond_count;
+  summary["bonds_initial"] = s.prepared.system.bond_count;
   summary["bonds_broken"] = sim.bonds_broken();
   summary["steps"] = sim.steps_done();
   summary["dt_s"] = sim.dt_s();
   summary["simulated_time_s"] = sim.time_s();
-  summary["contact_time_s"] = p.plan.contact_time_s;
-  summary["wall_time_s"] = wall_s;
-  summary["threads"] = threads_used;
+  summary["contact_time_s"] = s.prepared.plan.contact_time_s;
+  summary["wall_time_s"] = st.wall_time_s;
+  summary["threads"] = threads;
   summary["particle_steps_per_second"] =
-      static_cast<double>(sim.state().size()) * static_cast<double>(sim.steps_done()) / wall_s;
-  summary["neighbor_list_builds"] = sim.neighbor_builds();
-  summary["energy_initial_J"] = initial.total_J;
+      static_cast<double>(sim.state().size()) * static_cast<double>(sim.steps_done()) / st.wall_time_s;
+  summary["energy_initial_J"] = st.initial_energy_J;
   summary["energy_final_J"] = final_audit.total_J;
   summary["energy_broken_bonds_J"] = final_audit.broken_J;
-  summary["energy_max_relative_drift"] = max_drift;
-  summary["momentum_initial_kg_m_per_s"] = {initial.px_kg_m_per_s, initial.py_kg_m_per_s,
-                                            initial.pz_kg_m_per_s};
-  summary["momentum_relative_error"] = max_momentum_error;
-  summary["min_pair_distance_over_r0"] = min_pair_distance_m / sim.table().r0_m;
-  summary["closest_approach_estimate_over_r0"] = p.plan.automatic.closest_approach_m / sim.table().r0_m;
-  summary["snapshots"] = snapshots.frames_written();
+  summary["energy_max_relative_drift"] = st.max_energy_drift;
+  summary["momentum_initial_kg_m_per_s"] = st.initial_momentum_kg_m_per_s;
+  summary["momentum_relative_error"] = st.max_momentum_error;
+  summary["min_pair_distance_over_r0"] = st.min_pair_distance_m / sim.table().r0_m;
+  summary["closest_approach_estimate_over_r0"] =
+      s.prepared.plan.automatic.closest_approach_m / sim.table().r0_m;
+  summary["snapshots"] = s.snapshots->frames_written();
   summary["state_checksum"] = state_checksum(sim.state());
-  io::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-
+  io::write_file_atomically(s.dir / "summary.json", summary.dump(2) + "\n");
   if (!options.quiet)
     fmt::print(stderr,
                "done: {} steps in {}, {:.3g} particle-steps/s, {} of {} bonds broken, energy drift {:.2e}, "
                "momentum error {:.2e}\n",
-               sim.steps_done(), format_duration(wall_s), summary["particle_steps_per_second"].get<double>(),
-               sim.bonds_broken(), p.system.bond_count, max_drift, max_momentum_error);
-  // The automatic time step assumed a closest approach; warn if the run went much stiffer (dt off by > sqrt
-  // 2).
-  const InteractionTable& table = sim.table();
+               sim.steps_done(), format_duration(st.wall_time_s),
+               summary["particle_steps_per_second"].get<double>(), sim.bonds_broken(),
+               s.prepared.system.bond_count, st.max_energy_drift, st.max_momentum_error);
+}
+
+// The automatic time step assumed a closest approach; warn if the run went much stiffer (dt off by > sqrt 2).
+void warn_if_stiffer_than_assumed(const RunSession& s) {
+  const InteractionTable& table = s.sim->table();
+  const RunPlan& plan = s.prepared.plan;
   const double eps_max = *std::max_element(table.epsilon_J.begin(), table.epsilon_J.end());
-  const double k_reached = lj_curvature_N_per_m(min_pair_distance_m, eps_max, table.sigma_m);
-  if (!p.plan.dt_explicit && k_reached > 2 * p.plan.automatic.max_stiffness_N_per_m && !options.quiet)
+  const double k_reached = lj_curvature_N_per_m(s.statistics.min_pair_distance_m, eps_max, table.sigma_m);
+  if (!plan.dt_explicit && k_reached > 2 * plan.automatic.max_stiffness_N_per_m)
     fmt::print(
         stderr,
         "warning: particles came to {:.3f} r0 (estimate {:.3f} r0), where the pair stiffness is {:.2g} times "
         "what the automatic time step assumed; check convergence with a smaller model.dt_safety\n",
-        min_pair_distance_m / table.r0_m, p.plan.automatic.closest_approach_m / table.r0_m,
-        k_reached / p.plan.automatic.max_stiffness_N_per_m);
+        s.statistics.min_pair_distance_m / table.r0_m, plan.automatic.closest_approach_m / table.r0_m,
+        k_reached / plan.automatic.max_stiffness_N_per_m);
+}
+
+int run(const RunOptions& options) {
+  RunSession s;
+  s.quiet = options.quiet;
+  if (options.resume_dir) {
+    s.dir = fs::absolute(*options.resume_dir);
+    resume(s);
+  } else {
+    s.prepared = prepare_run(options.scenario, options.overrides);
+    s.dir = options.output_dir ? fs::absolute(*options.output_dir) : s.prepared.scenario.output.dir;
+    s.resolved_scenario_toml = resolved_scenario_toml(s.prepared.scenario);
+    s.body_names = body_names_of(s.prepared.system);
+    io::ensure_writable_output_dir(s.dir);
+    fs::create_directories(s.dir / "snapshots");
+  }
+  const int threads = apply_threads(options.threads, s.prepared.scenario);
+  if (!options.resume_dir) start_fresh(s, options.scenario);
+  if (!s.quiet) fmt::print(stderr, "threads {}\n", threads);
+
+  const SessionResult result = run_session(s);
+  switch (result.end) {
+    case SessionEnd::interrupted:
+      fmt::print(stderr,
+                 "\ninterrupted by signal {} at step {} (t = {:.4g} us); checkpoint {}\nresume with: "
+                 "hvisim run --resume {}\n",
+                 result.signal, s.sim->steps_done(), s.sim->time_s() * 1e6, s.last_checkpoint.string(),
+                 s.dir.string());
+      return kExitInterruptedBase + result.signal;
+    case SessionEnd::unstable:
+      fmt::print(stderr, "\nerror: the run became unstable at {}\nlast good checkpoint: {}\n", result.message,
+                 s.last_checkpoint.string());
+      return kExitRunFailed;
+    case SessionEnd::finished:
+      break;
+  }
+  write_summary(s, options, threads);
+  try {
+    RunAnalysisOptions analysis_options;
+    analysis_options.quiet = options.quiet;
+    analyze_run_directory(s.dir, analysis_options);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "warning: the analysis of the run failed: {}\n", e.what());
+  }
+  if (!s.quiet) warn_if_stiffer_than_assumed(s);
   return kExitOk;
 }
 
 }  // namespace
 
 int run_command(const RunOptions& options) {
-  PreparedRun p;
   try {
-    p = prepare_run(options.scenario, options.overrides);
+    return run(options);
   } catch (const ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
-  }
-  try {
-    return simulate(p, options);
+  } catch (const CheckpointError& e) {
+    fmt::print(stderr, "error: cannot resume: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const io::OutputDirError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "\nerror: the run failed: {}\n", e.what());
     return kExitRunFailed;

@@ -19,6 +19,7 @@ struct RunPlan {
   std::int64_t steps = 0;
   std::int64_t snapshot_every_steps = 0;
   std::int64_t energy_every_steps = 0;
+  std::int64_t checkpoint_every_steps = 0;  // 0 = only when interrupted
   double memory_bytes_estimate = 0;
 };
 

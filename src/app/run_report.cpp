@@ -50,6 +50,7 @@ nlohmann::json describe_run(const Scenario& scenario, const BuiltSystem& system,
   d["steps"] = plan.steps;
   d["snapshot_every_steps"] = plan.snapshot_every_steps;
   d["energy_every_steps"] = plan.energy_every_steps;
+  d["checkpoint_every_steps"] = plan.checkpoint_every_steps;
   d["memory_estimate_bytes"] = plan.memory_bytes_estimate;
   d["particle_steps"] = static_cast<double>(system.state.size()) * static_cast<double>(plan.steps);
   return d;

@@ -22,6 +22,32 @@ Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable ta
   broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, 0.0, &energies_);
 }
 
+Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable table, double dt_s,
+                       double skin_fraction, std::int64_t steps_done, std::uint64_t broken_slots)
+    : Simulation(std::move(state), std::move(bonds), std::move(table), dt_s, skin_fraction) {
+  steps_ = steps_done;
+  broken_slots_ += broken_slots;
+  time_s_ = measured_time_s_ = static_cast<double>(steps_) * dt_s_;
+}
+
+std::pair<std::size_t, double> Simulation::closest_pair() const {
+  const auto& d = energies_.min_pair_distance_m;
+  const auto it = std::min_element(d.begin(), d.end());
+  return it == d.end() ? std::pair<std::size_t, double>{0, 0.0}
+                       : std::pair<std::size_t, double>{static_cast<std::size_t>(it - d.begin()), *it};
+}
+
+namespace {
+
+// v += (dt/2) f/m for particle i, with c = (dt/2)/m.
+inline void kick(ParticleState& s, std::size_t i, double c) {
+  s.vx_m_per_s[i] += c * s.fx_N[i];
+  s.vy_m_per_s[i] += c * s.fy_N[i];
+  s.vz_m_per_s[i] += c * s.fz_N[i];
+}
+
+}  // namespace
+
 void Simulation::half_kick() {
   const std::size_t n = state_.size();
   const double half_dt = 0.5 * dt_s_;
@@ -29,10 +55,7 @@ void Simulation::half_kick() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
-    const double c = half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])];
-    s.vx_m_per_s[i] += c * s.fx_N[i];
-    s.vy_m_per_s[i] += c * s.fy_N[i];
-    s.vz_m_per_s[i] += c * s.fz_N[i];
+    kick(s, i, half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])]);
   }
 }
 
@@ -48,16 +71,14 @@ void Simulation::step(bool measure) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
-    const double c = half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])];
-    s.vx_m_per_s[i] += c * s.fx_N[i];
-    s.vy_m_per_s[i] += c * s.fy_N[i];
-    s.vz_m_per_s[i] += c * s.fz_N[i];
+    kick(s, i, half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])]);
     s.x_m[i] += dt * s.vx_m_per_s[i];
     s.y_m[i] += dt * s.vy_m_per_s[i];
     s.z_m[i] += dt * s.vz_m_per_s[i];
   }
   refresh_neighbors_if_needed();
-  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, half_dt, measure ? &energies_ : nullptr);
+  broken_slots_ +=
+      compute_forces(state_, bonds_, neighbors_, table_, half_dt, measure ? &energies_ : nullptr);
   half_kick();
   ++steps_;
   time_s_ = static_cast<double>(steps_) * dt_s_;

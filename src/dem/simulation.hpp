@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace hvisim {
 
@@ -31,6 +32,12 @@ class Simulation {
   // Takes ownership of the initial state; computes the initial forces and energies.
   Simulation(ParticleState state, BondSlots bonds, InteractionTable table, double dt_s, double skin_fraction);
 
+  // Continues from a checkpointed state that has already done `steps_done` steps and
+  // cleared `broken_slots` bond slots. Forces are recomputed: they depend only on the
+  // positions and intact bonds, so the continuation is bit for bit the same.
+  Simulation(ParticleState state, BondSlots bonds, InteractionTable table, double dt_s, double skin_fraction,
+             std::int64_t steps_done, std::uint64_t broken_slots);
+
   // Advances one step: v += dt/2 f/m; x += dt v; forces; v += dt/2 f/m.
   // With measure = true the force pass also records the potential energies, so
   // that audit() describes the state after this step.
@@ -47,6 +54,10 @@ class Simulation {
   double time_s() const { return time_s_; }
   std::int64_t steps_done() const { return steps_; }
   std::uint64_t bonds_broken() const { return broken_slots_ / 2; }
+  std::uint64_t broken_slots() const { return broken_slots_; }
+
+  // The particle with the closest neighbour in the last measured step, and that distance.
+  std::pair<std::size_t, double> closest_pair() const;
   std::size_t neighbor_builds() const { return neighbors_.builds; }
 
  private:

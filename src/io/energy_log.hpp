@@ -28,6 +28,10 @@ class EnergyLog {
   // Creates (or truncates) `path` and writes the header. Throws std::runtime_error naming the path.
   explicit EnergyLog(std::filesystem::path path);
 
+  // Continues the log of an interrupted run: keeps the header and the rows with
+  // time_s <= up_to_time_s (rewriting the file atomically), then appends after them.
+  static EnergyLog continue_after(std::filesystem::path path, double up_to_time_s);
+
   // Appends one row and flushes it. Throws std::runtime_error naming the path.
   void append(const EnergyRow& row);
 
@@ -37,6 +41,7 @@ class EnergyLog {
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };
+  EnergyLog(std::filesystem::path path, const char* mode);
   void write_line(const std::string& line);
 
   std::filesystem::path path_;

@@ -82,6 +82,15 @@ class SnapshotFileWriter {
     check(H5Awrite(attribute.get(), memory_type, value), name);
   }
 
+  void array_attribute(const char* name, const double* values, std::size_t count) {
+    const hsize_t size = count;
+    H5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
+    H5Id attribute(
+        check(H5Acreate2(file_.get(), name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
+        H5Aclose);
+    if (count > 0) check(H5Awrite(attribute.get(), H5T_NATIVE_DOUBLE, values), name);
+  }
+
   void string_attribute(hid_t owner, const char* name, std::string_view value) {
     const std::string text(value);
     const char* pointer = text.c_str();
@@ -134,6 +143,14 @@ void require_arrays(const SnapshotFrame& frame) {
   for (const void* array : arrays) {
     if (array == nullptr) throw std::invalid_argument("SnapshotFrame: an array is null while count > 0");
   }
+  if (frame.bond_count > 0 && frame.bond_pairs == nullptr)
+    throw std::invalid_argument("SnapshotFrame: bond_pairs is null while bond_count > 0");
+  for (std::size_t b = 0; b < 2 * frame.bond_count; ++b) {
+    if (frame.bond_pairs[b] >= frame.count)
+      throw std::invalid_argument("SnapshotFrame: a bond refers to a particle beyond count");
+  }
+  if (frame.material_count > 0 && frame.material_mass_kg == nullptr)
+    throw std::invalid_argument("SnapshotFrame: material_mass_kg is null while material_count > 0");
 }
 
 void interleave(std::vector<double>& xyz, std::size_t count, const double* x, const double* y,
@@ -199,6 +216,9 @@ void SnapshotSeries::write(const SnapshotFrame& frame) {
     for (std::size_t i = vertex_index_.size(); i < n; ++i)
       vertex_index_.push_back(static_cast<std::int64_t>(i));
     file.dataset("vertex_index", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 0, vertex_index_.data(), "1");
+    file.dataset("bonds", H5T_STD_U32LE, H5T_NATIVE_UINT32, frame.bond_count, 2, frame.bond_pairs, "1");
+    if (frame.material_mass_kg != nullptr)
+      file.array_attribute("material_mass_kg", frame.material_mass_kg, frame.material_count);
     file.scalar_attribute("time_s", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &frame.time_s);
     file.scalar_attribute("step", H5T_STD_I64LE, H5T_NATIVE_INT64, &frame.step);
     file.scalar_attribute("format_version", H5T_STD_I32LE, H5T_NATIVE_INT32, &kFormatVersion);
@@ -251,6 +271,15 @@ void SnapshotSeries::write_index() const {
   }
   xml += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   write_file_atomically(index_path_, xml);
+}
+
+void SnapshotSeries::resume_after(const std::vector<double>& times_s,
+                                  const std::vector<std::size_t>& counts) {
+  if (times_s.size() != counts.size())
+    throw std::invalid_argument("resume_after: times and counts differ in length");
+  entries_.clear();
+  for (std::size_t k = 0; k < times_s.size(); ++k)
+    entries_.push_back({fmt::format("snapshot_{:06d}.h5", k), times_s[k], counts[k]});
 }
 
 }  // namespace hvisim::io

@@ -6,10 +6,13 @@
 //             id (count uint64), body, material, intact_bonds (count int32),
 //             vertex_index (count int64, 0..count-1: the XDMF Polyvertex connectivity, without
 //             which ParaView's Xdmf3 reader makes no cells and shows nothing);
+//             bonds (bond_count x 2 uint32: the intact bonds as pairs of row indices i < j into
+//             the arrays above; not referenced by the XDMF index);
 //             each with a string attribute "units" ("m", "m/s" or "1").
 //   root attributes  time_s (float64), step (int64), body_names and material_names
 //             (1-D arrays of variable-length UTF-8 strings), format = "hvisim-snapshot",
-//             format_version = 1 (int32).
+//             format_version = 1 (int32), and material_mass_kg (float64 array, the particle
+//             mass of each material) when the frame provides it.
 // <dir>/snapshots.xdmf is a temporal collection of all frames written so far, with relative
 // references into the .h5 files. Both kinds of file are written under a temporary name and
 // renamed into place, so a reader never sees a half-written one.
@@ -46,6 +49,13 @@ struct SnapshotFrame {
   const std::int32_t* body = nullptr;          // 0 = projectile, 1.. = plates in flight order
   const std::int32_t* material = nullptr;      // index into the series' material names
   const std::int32_t* intact_bonds = nullptr;  // bonds still intact on this particle
+  // Intact bonds as bond_count pairs (i, j), i < j, of indices into the arrays above
+  // (2 * bond_count values); may be null when bond_count == 0.
+  const std::uint32_t* bond_pairs = nullptr;
+  std::size_t bond_count = 0;
+  // Particle mass of each material (kg), material_count values; optional (null: not written).
+  const double* material_mass_kg = nullptr;
+  std::size_t material_count = 0;
 };
 
 class SnapshotSeries {
@@ -61,8 +71,15 @@ class SnapshotSeries {
   // frame counter then stay as before the call.
   void write(const SnapshotFrame& frame);
 
+  // Continues a series after a restart: the first `times_s.size()` frames (already in
+  // dir, with these times and particle counts) stay in the index; the next write()
+  // numbers its file after them, replacing any later file left by the interrupted run.
+  void resume_after(const std::vector<double>& times_s, const std::vector<std::size_t>& counts);
+
   const std::filesystem::path& index_path() const { return index_path_; }
   std::size_t frames_written() const { return entries_.size(); }
+  double frame_time_s(std::size_t k) const { return entries_[k].time_s; }
+  std::size_t frame_count(std::size_t k) const { return entries_[k].count; }
 
  private:
   void write_index() const;

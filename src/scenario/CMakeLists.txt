@@ -1,9 +1,11 @@
 # hvisim_scenario: reading, validating and writing back scenario files (TOML).
 add_library(hvisim_scenario
   scenario_loader.cpp
+  toml_guard.cpp
   scenario_document.cpp
   scenario_sections.cpp
   scenario_cross_checks.cpp
+  scenario_limits.cpp
   scenario_overrides.cpp
   scenario_schema.cpp
   table_reader.cpp

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/units.hpp"
+#include "core/utf8.hpp"
 #include "scenario/scenario_loader.hpp"
 
 namespace hvisim {
@@ -19,7 +20,8 @@ std::string toml_float(double value) {
 }
 
 // A TOML basic string.
-std::string toml_string(std::string_view text) {
+std::string toml_string(std::string_view raw_text) {
+  const std::string text = utf8::with_invalid_replaced(raw_text);  // a path need not be UTF-8; TOML must
   std::string out = "\"";
   for (const char c : text) {
     if (c == '"' || c == '\\') {
@@ -125,6 +127,9 @@ void write_run(const RunSpec& run, ResolvedWriter& writer) {
   writer.quantity("energy_every", run.energy_every_s, units::kTime,
                   run.energy_every_s == 0.0 ? "0 = automatic" : "");
   writer.line("threads", fmt::format("{}", run.threads), run.threads == 0 ? "0 = OpenMP default" : "threads");
+  writer.quantity("checkpoint_every", run.checkpoint_every_s, units::kTime,
+                  run.checkpoint_every_s == 0.0 ? "0 = only when interrupted" : "");
+  writer.quantity("max_energy_drift", run.max_energy_drift, units::kDimensionless, "instability guard");
 }
 
 }  // namespace

@@ -64,8 +64,10 @@ struct RunSpec {
   double end_time_s = 0.0;     // simulated time after first contact
   std::optional<double> dt_s;  // empty = automatic
   double snapshot_every_s = 0.0;
-  double energy_every_s = 0.0;  // 0 = automatic (about 200 rows per run)
-  int threads = 0;              // 0 = OpenMP default
+  double energy_every_s = 0.0;      // 0 = automatic (about 200 rows per run)
+  int threads = 0;                  // 0 = OpenMP default
+  double checkpoint_every_s = 0.0;  // simulated time between checkpoints; 0 = only when interrupted
+  double max_energy_drift = 0.02;   // instability guard: |E - E0| / E0 above this stops the run
 
   friend bool operator==(const RunSpec&, const RunSpec&) = default;
 };

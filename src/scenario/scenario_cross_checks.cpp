@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/units.hpp"
+#include "scenario/scenario_limits.hpp"
 
 namespace hvisim {
 namespace {
@@ -43,6 +44,7 @@ void report_at(const toml::table& root, const std::string& key_path, std::string
 }  // namespace
 
 void check_consistency(const Scenario& scenario, const toml::table& root, Diagnostics& diagnostics) {
+  check_limits(scenario, root, diagnostics);
   const double extent_m = lateral_extent_m(scenario.projectile);
   for (std::size_t i = 0; i < scenario.plates.size(); ++i) {
     const PlateSpec& plate = scenario.plates[i];

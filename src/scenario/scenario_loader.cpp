@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -12,6 +11,7 @@
 #include "scenario/diagnostics.hpp"
 #include "scenario/scenario_document.hpp"
 #include "scenario/scenario_overrides.hpp"
+#include "scenario/toml_guard.hpp"
 
 namespace hvisim {
 namespace {
@@ -41,8 +41,15 @@ std::string read_whole_file(const std::filesystem::path& file) {
   if (!in)
     throw ScenarioError(
         {fmt::format("{}: cannot open scenario file: {}", file.string(), std::strerror(errno))});
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // Stops reading just past the limit, so that /dev/zero or a huge file is refused, not read.
+  std::string text;
+  char chunk[65536];
+  while (text.size() <= kMaxScenarioBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (in.bad()) throw ScenarioError({fmt::format("{}: cannot read scenario file", file.string())});
+  if (text.size() > kMaxScenarioBytes)
+    throw ScenarioError(
+        {fmt::format("{}: larger than {} MiB: not a scenario file", file.string(), kMaxScenarioBytes >> 20)});
   return text;
 }
 
@@ -55,6 +62,12 @@ Scenario load_scenario_string(std::string_view toml_text, const std::string& sou
                               const std::vector<std::string>& overrides,
                               const std::filesystem::path& base_dir) {
   Diagnostics diagnostics(source_name);
+  if (const auto problem = toml_nesting_problem(toml_text)) {
+    const toml::source_position where{static_cast<toml::source_index>(problem->line),
+                                      static_cast<toml::source_index>(problem->column)};
+    diagnostics.error_at("", toml::source_region{where, where, nullptr}, problem->message);
+    throw ScenarioError(diagnostics.messages());
+  }
   toml::table root;
   try {
     root = toml::parse(toml_text, std::string_view(source_name));

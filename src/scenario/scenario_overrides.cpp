@@ -8,8 +8,10 @@
 
 #include <fmt/format.h>
 
+#include "core/utf8.hpp"
 #include "scenario/key_suggestion.hpp"
 #include "scenario/scenario_schema.hpp"
+#include "scenario/toml_guard.hpp"
 
 namespace hvisim {
 namespace {
@@ -40,12 +42,14 @@ std::string_view trim(std::string_view text) {
   return text.substr(first, text.find_last_not_of(" \t") - first + 1);
 }
 
-// The value text as a TOML value, or else as a bare string.
+// The value text as a TOML value, or else as a bare string (also when it is unsafe to parse).
 toml::table parse_value(std::string_view value_text) {
-  try {
-    toml::table parsed = toml::parse(fmt::format("v = {}", value_text));
-    if (parsed.size() == 1 && parsed.contains("v")) return parsed;
-  } catch (const toml::parse_error&) {
+  if (!toml_nesting_problem(value_text)) {
+    try {
+      toml::table parsed = toml::parse(fmt::format("v = {}", value_text));
+      if (parsed.size() == 1 && parsed.contains("v")) return parsed;
+    } catch (const toml::parse_error&) {
+    }
   }
   toml::table bare;
   bare.insert("v", std::string(value_text));
@@ -83,6 +87,10 @@ toml::table* target_table(toml::table& root, const SectionSchema& section,
 }
 
 void apply_override(toml::table& root, std::string_view text, Diagnostics& diagnostics) {
+  if (!utf8::is_valid(text)) {
+    diagnostics.override_error(utf8::with_invalid_replaced(text), "is not valid UTF-8 text");
+    return;
+  }
   const auto equals = text.find('=');
   if (equals == std::string_view::npos) {
     diagnostics.override_error(text, "expected key.path=value, e.g. projectile.speed=\"7 km/s\"");

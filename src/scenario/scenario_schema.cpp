@@ -14,8 +14,8 @@ constexpr std::array<std::string_view, 5> kPlateKeys{"thickness", "width", "mate
 constexpr std::array<std::string_view, 11> kModelKeys{
     "method",         "spacing", "lattice",       "stiffness", "epsilon",          "sigma",
     "failure_strain", "mass",    "skin_fraction", "dt_safety", "max_step_fraction"};
-constexpr std::array<std::string_view, 5> kRunKeys{"end_time", "dt", "snapshot_every", "energy_every",
-                                                   "threads"};
+constexpr std::array<std::string_view, 7> kRunKeys{
+    "end_time", "dt", "snapshot_every", "energy_every", "threads", "checkpoint_every", "max_energy_drift"};
 constexpr std::array<std::string_view, 1> kOutputKeys{"dir"};
 
 constexpr std::array kSections{

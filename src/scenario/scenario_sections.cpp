@@ -168,6 +168,10 @@ RunSpec read_run(const toml::table& table, Diagnostics& diagnostics) {
   run.snapshot_every_s = reader.quantity("snapshot_every", kTime, kPositive).value_or(run.end_time_s / 10.0);
   run.energy_every_s = reader.quantity("energy_every", kTime, kNonNegative).value_or(0.0);
   run.threads = static_cast<int>(reader.integer("threads", 0, std::numeric_limits<int>::max()).value_or(0));
+  run.checkpoint_every_s =
+      reader.quantity("checkpoint_every", kTime, kNonNegative).value_or(run.end_time_s / 5.0);
+  run.max_energy_drift = reader.quantity("max_energy_drift", kDimensionless, {"0", false, "1", true})
+                             .value_or(run.max_energy_drift);
   return run;
 }
 
@@ -179,6 +183,8 @@ OutputSpec read_output(const toml::table* table, const std::filesystem::path& de
     reader.reject_unknown_keys(section_keys("output"), "[output]");
     if (const auto text = reader.string("dir", "a folder path")) {
       if (text->empty()) reader.report("dir", "must not be empty");
+      if (std::any_of(text->begin(), text->end(), [](unsigned char c) { return c < 0x20 || c == 0x7f; }))
+        reader.report("dir", "must not contain control characters");
       dir = *text;
     }
   }

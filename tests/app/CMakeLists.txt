@@ -1,4 +1,4 @@
-hvisim_add_gtest(app_tests SOURCES cli_test.cpp LIBS hvisim_scenario nlohmann_json::nlohmann_json)
+hvisim_add_gtest(app_tests SOURCES cli_test.cpp restart_test.cpp LIBS hvisim_scenario nlohmann_json::nlohmann_json)
 add_dependencies(app_tests hvisim)
 
 # The engine's acceptance scene, end to end through the executable (about 2 minutes on 2 cores).
@@ -10,3 +10,7 @@ if(HVISIM_PYTHON)
   set_tests_properties(app.acceptance_small_perforation PROPERTIES LABELS "unit;acceptance"
                        SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
+
+# Every file of tests/bad_inputs/ through `hvisim run`: exit code 2, the expected message, no run.
+hvisim_add_gtest(app_bad_input_tests SOURCES bad_inputs_cli_test.cpp)
+add_dependencies(app_bad_input_tests hvisim)

@@ -1,6 +1,8 @@
 // The hvisim executable end to end: exit codes, outputs of a run, determinism across threads.
 #include "scenario/scenario_loader.hpp"
 
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,64 +15,8 @@
 namespace hvisim {
 namespace {
 
+using namespace hvisim::testing;
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result run_hvisim(const std::string& args) {
-  const std::string cmd = std::string(HVISIM_BINARY) + " " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("hvisim_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-// 1.6 mm sphere through a 0.4 mm plate at 4 km/s, 0.2 mm spacing: about 2,500 particles.
-constexpr const char* kTinyScenario = R"(
-[projectile]
-diameter = "1.6 mm"
-material = "Al2017-T4"
-speed = "4 km/s"
-
-[[plate]]
-thickness = "0.4 mm"
-width = "4 mm"
-material = "Al6061-T6"
-
-[model]
-spacing = "0.2 mm"
-
-[run]
-end_time = "0.3 us"
-snapshot_every = "0.1 us"
-)";
-
-fs::path write_scenario(const fs::path& dir, const std::string& text) {
-  const fs::path file = dir / "scenario.toml";
-  std::ofstream(file) << text;
-  return file;
-}
 
 TEST(Cli, VersionAndHelp) {
   Result r = run_hvisim("--version");

@@ -1,4 +1,4 @@
-// Every file in tests/scenario/bad_inputs/ must be rejected with a ScenarioError whose text contains
+// Every file in tests/bad_inputs/ must be rejected with a ScenarioError whose text contains
 // what the file's first line says: "# expect: <substring>". Plus inputs that are not text at all.
 #include <gtest/gtest.h>
 
@@ -13,8 +13,7 @@
 namespace hvisim {
 namespace {
 
-const std::filesystem::path kBadInputsDir =
-    std::filesystem::path(HVISIM_SOURCE_DIR) / "tests/scenario/bad_inputs";
+const std::filesystem::path kBadInputsDir = std::filesystem::path(HVISIM_SOURCE_DIR) / "tests/bad_inputs";
 
 std::vector<std::string> bad_input_names() {
   std::vector<std::string> names;

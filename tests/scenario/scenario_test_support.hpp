@@ -108,6 +108,8 @@ inline void expect_same_scenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.run.snapshot_every_s, b.run.snapshot_every_s);
   EXPECT_EQ(a.run.energy_every_s, b.run.energy_every_s);
   EXPECT_EQ(a.run.threads, b.run.threads);
+  EXPECT_EQ(a.run.checkpoint_every_s, b.run.checkpoint_every_s);
+  EXPECT_EQ(a.run.max_energy_drift, b.run.max_energy_drift);
   EXPECT_EQ(a.output.dir, b.output.dir);
 }
 

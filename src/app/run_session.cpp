@@ -1,0 +1,130 @@
+#include "app/run_session.hpp"
+
+#include "app/instability_guard.hpp"
+#include "app/interrupt.hpp"
+#include "app/progress.hpp"
+
+#include "core/fault_injection.hpp"
+#include "dem/bond_pairs.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+
+namespace hvisim {
+
+io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch) {
+  const ParticleState& s = sim.state();
+  scratch.intact_bonds.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) scratch.intact_bonds[i] = sim.bonds().intact_count(i);
+  intact_bond_pairs(sim.bonds(), scratch.bond_pairs);
+  io::SnapshotFrame f;
+  f.time_s = sim.time_s();
+  f.step = sim.steps_done();
+  f.count = s.size();
+  f.id = s.id.data();
+  f.x_m = s.x_m.data();
+  f.y_m = s.y_m.data();
+  f.z_m = s.z_m.data();
+  f.vx_m_per_s = s.vx_m_per_s.data();
+  f.vy_m_per_s = s.vy_m_per_s.data();
+  f.vz_m_per_s = s.vz_m_per_s.data();
+  f.x0_m = s.x0_m.data();
+  f.y0_m = s.y0_m.data();
+  f.z0_m = s.z0_m.data();
+  f.body = s.body.data();
+  f.material = s.material.data();
+  f.intact_bonds = scratch.intact_bonds.data();
+  f.bond_pairs = scratch.bond_pairs.data();
+  f.bond_count = scratch.bond_pairs.size() / 2;
+  f.material_mass_kg = sim.table().mass_kg.data();
+  f.material_count = sim.table().mass_kg.size();
+  return f;
+}
+
+io::EnergyRow energy_row(const EnergyAudit& a) {
+  return {a.time_s,  a.kinetic_J,     a.pair_J,        a.bond_J,        a.broken_J,
+          a.total_J, a.px_kg_m_per_s, a.py_kg_m_per_s, a.pz_kg_m_per_s, a.bonds_intact};
+}
+
+void record_audit(RunStatistics& st, const EnergyAudit& a) {
+  const auto& p0 = st.initial_momentum_kg_m_per_s;
+  const double p0_norm = std::sqrt(p0[0] * p0[0] + p0[1] * p0[1] + p0[2] * p0[2]);
+  const double dp = std::sqrt(std::pow(a.px_kg_m_per_s - p0[0], 2) + std::pow(a.py_kg_m_per_s - p0[1], 2) +
+                              std::pow(a.pz_kg_m_per_s - p0[2], 2));
+  st.max_energy_drift = std::max(st.max_energy_drift,
+                                 std::abs(a.total_J - st.initial_energy_J) / std::abs(st.initial_energy_J));
+  st.max_momentum_error = std::max(st.max_momentum_error, p0_norm > 0 ? dp / p0_norm : dp);
+  st.min_pair_distance_m = std::min(st.min_pair_distance_m, a.min_pair_distance_m);
+}
+
+std::filesystem::path checkpoint_session(RunSession& session) {
+  const Simulation& sim = *session.sim;
+  Checkpoint c;
+  c.resolved_scenario_toml = session.resolved_scenario_toml;
+  c.step = sim.steps_done();
+  c.time_s = sim.time_s();
+  c.broken_slots = sim.broken_slots();
+  c.state = sim.state();
+  c.bonds = sim.bonds();
+  c.statistics = session.statistics;
+  for (std::size_t k = 0; k < session.snapshots->frames_written(); ++k) {
+    c.snapshot_times_s.push_back(session.snapshots->frame_time_s(k));
+    c.snapshot_counts.push_back(session.snapshots->frame_count(k));
+  }
+  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c);
+  return session.last_checkpoint;
+}
+
+SessionResult run_session(RunSession& session) {
+  Simulation& sim = *session.sim;
+  const RunPlan& plan = session.prepared.plan;
+  const double max_drift = session.prepared.scenario.run.max_energy_drift;
+  SnapshotScratch scratch;
+  install_interrupt_handlers();
+
+  Progress progress(plan.steps, plan.total_time_s, session.quiet);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double wall_before_s = session.statistics.wall_time_s;
+  auto update_wall_time = [&] {
+    session.statistics.wall_time_s =
+        wall_before_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  };
+  auto every = [](std::int64_t step, std::int64_t n) { return n > 0 && step % n == 0; };
+
+  for (std::int64_t step = sim.steps_done() + 1; step <= plan.steps; ++step) {
+    const bool last = step == plan.steps;
+    const bool checkpoint = !last && every(step, plan.checkpoint_every_steps);
+    // Checkpoint steps are measured too, so that every checkpoint has passed the guard.
+    const bool measure = last || checkpoint || every(step, plan.energy_every_steps);
+    sim.step(measure);
+    if (measure) {
+      const EnergyAudit audit = sim.audit();
+      if (auto problem = find_instability(sim, audit, session.statistics.initial_energy_J, max_drift,
+                                          session.body_names)) {
+        update_wall_time();
+        return {SessionEnd::unstable, 0, *problem};
+      }
+      session.energy_log->append(energy_row(audit));
+      record_audit(session.statistics, audit);
+    }
+    if (last || every(step, plan.snapshot_every_steps))
+      session.snapshots->write(snapshot_frame(sim, scratch));
+    if (checkpoint) {
+      update_wall_time();
+      checkpoint_session(session);
+    }
+    if (fault_requested("interrupt", step)) std::raise(SIGINT);
+    if (const int signal = interrupt_signal(); signal != 0 && !last) {
+      update_wall_time();
+      checkpoint_session(session);
+      return {SessionEnd::interrupted, signal, ""};
+    }
+    progress.update(step, sim.time_s());
+  }
+  update_wall_time();
+  progress.finish(sim.steps_done(), sim.time_s());
+  return {SessionEnd::finished, 0, ""};
+}
+
+}  // namespace hvisim

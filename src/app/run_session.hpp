@@ -1,0 +1,61 @@
+// One session of a run: the time loop from a start step to the end, with energy
+// rows, snapshots, checkpoints, the instability guard and clean stops on SIGINT/
+// SIGTERM. A fresh run and a resumed one differ only in how the session is set up
+// (run_command.cpp); from there on both follow the same code, so a resumed run
+// ends bit for bit where the uninterrupted one would.
+#pragma once
+
+#include "app/prepared_run.hpp"
+#include "checkpoint/checkpoint.hpp"
+#include "dem/simulation.hpp"
+#include "io/energy_log.hpp"
+#include "io/snapshot_writer.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hvisim {
+
+struct RunSession {
+  std::filesystem::path dir;
+  PreparedRun prepared;                // scenario, plan and the built system (its state is moved into sim)
+  std::string resolved_scenario_toml;  // as stored in checkpoints
+  std::vector<std::string> body_names;
+  // Set up by run_command.cpp (fresh or resumed); always present while the session runs.
+  std::optional<Simulation> sim;
+  RunStatistics statistics;
+  std::optional<io::SnapshotSeries> snapshots;
+  std::optional<io::EnergyLog> energy_log;
+  std::filesystem::path last_checkpoint;
+  bool quiet = false;
+};
+
+enum class SessionEnd { finished, interrupted, unstable };
+
+struct SessionResult {
+  SessionEnd end = SessionEnd::finished;
+  int signal = 0;       // for interrupted
+  std::string message;  // for unstable
+};
+
+// Steps from the simulation's current step to the plan's last one.
+SessionResult run_session(RunSession& session);
+
+// Writes a checkpoint of the session's current state; returns its path.
+std::filesystem::path checkpoint_session(RunSession& session);
+
+// Updates the running statistics from an audit.
+void record_audit(RunStatistics& statistics, const EnergyAudit& audit);
+
+io::EnergyRow energy_row(const EnergyAudit& audit);
+// A snapshot of the simulation's state; the scratch vectors hold per-particle bond
+// counts and the intact bond pairs, and must outlive the frame.
+struct SnapshotScratch {
+  std::vector<std::int32_t> intact_bonds;
+  std::vector<std::uint32_t> bond_pairs;
+};
+io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch);
+
+}  // namespace hvisim

@@ -1,0 +1,160 @@
+#include "checkpoint/checkpoint.hpp"
+
+#include "core/fault_injection.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <regex>
+
+namespace hvisim {
+namespace {
+
+constexpr const char* kFormatName = "hvisim-checkpoint";
+
+std::string file_name_for(std::int64_t step) { return fmt::format("checkpoint_{:012d}.h5", step); }
+
+// Fault injection (core/fault_injection.hpp): die with half of the checkpoint written.
+void maybe_die_mid_write(std::int64_t step) {
+  if (fault_requested("checkpoint-write", step)) std::_Exit(137);
+}
+
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b,
+                               const std::vector<double>& c) {
+  std::vector<double> out(3 * a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out[3 * i] = a[i];
+    out[3 * i + 1] = b[i];
+    out[3 * i + 2] = c[i];
+  }
+  return out;
+}
+
+void split(const std::vector<double>& xyz, std::vector<double>& a, std::vector<double>& b,
+           std::vector<double>& c) {
+  const std::size_t n = xyz.size() / 3;
+  a.resize(n);
+  b.resize(n);
+  c.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = xyz[3 * i];
+    b[i] = xyz[3 * i + 1];
+    c[i] = xyz[3 * i + 2];
+  }
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  if (!std::filesystem::is_directory(dir)) return files;
+  static const std::regex pattern(R"(checkpoint_\d{12}\.h5)");
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.is_regular_file() && std::regex_match(entry.path().filename().string(), pattern))
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end(),
+            [](const auto& a, const auto& b) { return a.filename() > b.filename(); });
+  return files;
+}
+
+std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c, int keep) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path final_path = dir / file_name_for(c.step);
+  const std::filesystem::path temporary = io::temporary_path_for(final_path);
+  const ParticleState& s = c.state;
+  const std::size_t n = s.size();
+  {
+    io::Hdf5File f = io::Hdf5File::create(temporary);
+    f.set_attribute("format", kFormatName);
+    f.set_attribute("format_version", kCheckpointFormatVersion);
+    f.set_attribute("step", c.step);
+    f.set_attribute("time_s", c.time_s);
+    f.set_attribute("broken_slots", static_cast<std::int64_t>(c.broken_slots));
+    f.set_attribute("resolved_scenario", c.resolved_scenario_toml);
+    const RunStatistics& st = c.statistics;
+    f.set_attribute("initial_energy_J", st.initial_energy_J);
+    f.set_attribute("initial_px_kg_m_per_s", st.initial_momentum_kg_m_per_s[0]);
+    f.set_attribute("initial_py_kg_m_per_s", st.initial_momentum_kg_m_per_s[1]);
+    f.set_attribute("initial_pz_kg_m_per_s", st.initial_momentum_kg_m_per_s[2]);
+    f.set_attribute("max_energy_drift", st.max_energy_drift);
+    f.set_attribute("max_momentum_error", st.max_momentum_error);
+    f.set_attribute("min_pair_distance_m", st.min_pair_distance_m);
+    f.set_attribute("wall_time_s", st.wall_time_s);
+    f.write("snapshot_times", c.snapshot_times_s.data(), c.snapshot_times_s.size(), 0, "s");
+    f.write("snapshot_particle_counts", c.snapshot_counts.data(), c.snapshot_counts.size(), 0, "1");
+    f.write("id", s.id.data(), n, 0, "1");
+    const auto position = interleave(s.x_m, s.y_m, s.z_m);
+    f.write("position", position.data(), n, 3, "m");
+    maybe_die_mid_write(c.step);
+    const auto velocity = interleave(s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s);
+    f.write("velocity", velocity.data(), n, 3, "m/s");
+    const auto original = interleave(s.x0_m, s.y0_m, s.z0_m);
+    f.write("original_position", original.data(), n, 3, "m");
+    f.write("body", s.body.data(), n, 0, "1");
+    f.write("material", s.material.data(), n, 0, "1");
+    f.write("fixed", s.fixed.data(), n, 0, "1");
+    f.write("broken_energy", s.broken_energy_J.data(), n, 0, "J");
+    f.write("bond_partner", c.bonds.partner.data(), n, kMaxBondsPerParticle, "storage index");
+    f.close();
+  }
+  io::commit_temporary(temporary, final_path);
+  const auto all = list_checkpoints(dir);
+  for (std::size_t k = static_cast<std::size_t>(std::max(keep, 1)); k < all.size(); ++k)
+    std::filesystem::remove(all[k]);
+  return final_path;
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+  try {
+    const io::Hdf5File f = io::Hdf5File::open_read_only(file);
+    if (!f.has_attribute("format") || f.string_attribute("format") != kFormatName)
+      throw CheckpointError(fmt::format("{} is not an hvisim checkpoint", file.string()));
+    const std::int64_t version = f.integer_attribute("format_version");
+    if (version != kCheckpointFormatVersion)
+      throw CheckpointError(fmt::format("{} has checkpoint format version {}; this hvisim reads version {}",
+                                        file.string(), version, kCheckpointFormatVersion));
+    Checkpoint c;
+    c.step = f.integer_attribute("step");
+    c.time_s = f.double_attribute("time_s");
+    c.broken_slots = static_cast<std::uint64_t>(f.integer_attribute("broken_slots"));
+    c.resolved_scenario_toml = f.string_attribute("resolved_scenario");
+    RunStatistics& st = c.statistics;
+    st.initial_energy_J = f.double_attribute("initial_energy_J");
+    st.initial_momentum_kg_m_per_s = {f.double_attribute("initial_px_kg_m_per_s"),
+                                      f.double_attribute("initial_py_kg_m_per_s"),
+                                      f.double_attribute("initial_pz_kg_m_per_s")};
+    st.max_energy_drift = f.double_attribute("max_energy_drift");
+    st.max_momentum_error = f.double_attribute("max_momentum_error");
+    st.min_pair_distance_m = f.double_attribute("min_pair_distance_m");
+    st.wall_time_s = f.double_attribute("wall_time_s");
+    c.snapshot_times_s = f.read<double>("snapshot_times", 0);
+    c.snapshot_counts = f.read<std::uint64_t>("snapshot_particle_counts", 0);
+
+    ParticleState& s = c.state;
+    const auto ids = f.read<std::uint64_t>("id", 0);
+    s.resize(ids.size());
+    s.id = ids;
+    split(f.read<double>("position", 3), s.x_m, s.y_m, s.z_m);
+    split(f.read<double>("velocity", 3), s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s);
+    split(f.read<double>("original_position", 3), s.x0_m, s.y0_m, s.z0_m);
+    s.body = f.read<std::int32_t>("body", 0);
+    s.material = f.read<std::int32_t>("material", 0);
+    s.fixed = f.read<std::uint8_t>("fixed", 0);
+    s.broken_energy_J = f.read<double>("broken_energy", 0);
+    c.bonds.partner = f.read<std::uint32_t>("bond_partner", kMaxBondsPerParticle);
+    const std::size_t n = s.size();
+    if (s.x_m.size() != n || s.vx_m_per_s.size() != n || s.body.size() != n ||
+        s.broken_energy_J.size() != n || c.bonds.partner.size() != n * kMaxBondsPerParticle)
+      throw CheckpointError(fmt::format("{}: datasets disagree on the particle count", file.string()));
+    return c;
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CheckpointError(fmt::format("cannot read checkpoint: {}", e.what()));
+  }
+}
+
+}  // namespace hvisim

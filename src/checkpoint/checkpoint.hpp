@@ -1,0 +1,59 @@
+// Checkpoints: everything needed to continue a run bit for bit, in one versioned
+// HDF5 file per checkpoint (RUN_DIR/checkpoints/checkpoint_<step>.h5), written
+// under a temporary name and renamed into place, so a crash while writing leaves
+// the previous checkpoint intact.
+#pragma once
+
+#include "dem/bond_slots.hpp"
+#include "dem/particle_state.hpp"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hvisim {
+
+inline constexpr std::int64_t kCheckpointFormatVersion = 1;
+
+// Running figures of a run that summary.json reports and a resumed run must continue.
+struct RunStatistics {
+  double initial_energy_J = 0;
+  std::array<double, 3> initial_momentum_kg_m_per_s{0, 0, 0};
+  double max_energy_drift = 0;
+  double max_momentum_error = 0;
+  double min_pair_distance_m = 0;
+  double wall_time_s = 0;  // summed over all sessions of the run
+};
+
+struct Checkpoint {
+  std::string resolved_scenario_toml;  // the scenario exactly as the run used it
+  std::int64_t step = 0;
+  double time_s = 0;
+  std::uint64_t broken_slots = 0;  // bond slots cleared so far (2 per broken bond)
+  ParticleState state;             // positions, velocities, ids, bodies, ... (forces are recomputed)
+  BondSlots bonds;
+  RunStatistics statistics;
+  std::vector<double> snapshot_times_s;  // snapshots written so far, in order
+  std::vector<std::uint64_t> snapshot_counts;
+};
+
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writes dir/checkpoint_<step>.h5 atomically and removes all but the newest `keep` checkpoints.
+std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const Checkpoint& checkpoint,
+                                       int keep = 2);
+
+// Reads a checkpoint; throws CheckpointError for a missing, foreign, damaged or
+// wrong-version file, naming the file and what is wrong.
+Checkpoint read_checkpoint(const std::filesystem::path& file);
+
+// Checkpoint files in dir, newest (highest step) first. Temporary files are ignored.
+std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path& dir);
+
+}  // namespace hvisim

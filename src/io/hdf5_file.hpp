@@ -1,0 +1,93 @@
+// A small RAII layer over the HDF5 C API: create or open a file, write and read
+// whole 1-D or N x k datasets (with a "units" attribute) and scalar or string
+// attributes on the root group. Every failure throws std::runtime_error naming
+// the file, the object and HDF5's own reason.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hvisim::io {
+
+// HDF5 native type of a C++ element type.
+template <class T>
+hid_t hdf5_native_type();
+template <>
+inline hid_t hdf5_native_type<double>() {
+  return H5T_NATIVE_DOUBLE;
+}
+template <>
+inline hid_t hdf5_native_type<std::uint64_t>() {
+  return H5T_NATIVE_UINT64;
+}
+template <>
+inline hid_t hdf5_native_type<std::int64_t>() {
+  return H5T_NATIVE_INT64;
+}
+template <>
+inline hid_t hdf5_native_type<std::int32_t>() {
+  return H5T_NATIVE_INT32;
+}
+template <>
+inline hid_t hdf5_native_type<std::uint32_t>() {
+  return H5T_NATIVE_UINT32;
+}
+template <>
+inline hid_t hdf5_native_type<std::uint8_t>() {
+  return H5T_NATIVE_UINT8;
+}
+
+class Hdf5File {
+ public:
+  static Hdf5File create(const std::filesystem::path& path);  // truncates
+  static Hdf5File open_read_only(const std::filesystem::path& path);
+  Hdf5File(Hdf5File&& other) noexcept;
+  Hdf5File& operator=(Hdf5File&&) = delete;
+  Hdf5File(const Hdf5File&) = delete;
+  ~Hdf5File();
+
+  // Flushes and closes; throws if HDF5 reports a failure (e.g. disk full).
+  void close();
+
+  // rows x columns elements (columns = 0: a 1-D dataset of `rows`).
+  template <class T>
+  void write(std::string_view name, const T* data, std::size_t rows, std::size_t columns,
+             std::string_view units) {
+    write_raw(name, hdf5_native_type<T>(), data, rows, columns, units);
+  }
+  // Reads a whole dataset; checks that it has `columns` columns (0 = 1-D).
+  template <class T>
+  std::vector<T> read(std::string_view name, std::size_t columns) const {
+    std::vector<T> out(element_count(name, columns));
+    read_raw(name, hdf5_native_type<T>(), out.data());
+    return out;
+  }
+
+  void set_attribute(std::string_view name, double value);
+  void set_attribute(std::string_view name, std::int64_t value);
+  void set_attribute(std::string_view name, std::string_view value);
+  double double_attribute(std::string_view name) const;
+  std::int64_t integer_attribute(std::string_view name) const;
+  std::string string_attribute(std::string_view name) const;
+  bool has_attribute(std::string_view name) const;
+
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  Hdf5File(hid_t id, std::filesystem::path path) : id_(id), path_(std::move(path)) {}
+  void write_raw(std::string_view name, hid_t type, const void* data, std::size_t rows, std::size_t columns,
+                 std::string_view units);
+  std::size_t element_count(std::string_view name, std::size_t columns) const;
+  void read_raw(std::string_view name, hid_t type, void* out) const;
+  [[noreturn]] void fail(std::string_view what) const;
+
+  hid_t id_;
+  std::filesystem::path path_;
+};
+
+}  // namespace hvisim::io

@@ -1,0 +1,120 @@
+// Checkpoints and restart end to end: an interrupted and resumed run ends bit for bit
+// where the uninterrupted one does (same and different thread count), also after a
+// crash in the middle of writing a checkpoint; the instability guard stops a bad run.
+#include "cli_support.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace hvisim {
+namespace {
+
+using namespace hvisim::testing;
+namespace fs = std::filesystem;
+
+struct Finished {
+  std::string checksum;
+  std::string energy_csv;
+  std::string xdmf;
+};
+
+Finished finished_run(const fs::path& out) {
+  const nlohmann::json s = nlohmann::json::parse(read_file(out / "summary.json"));
+  return {s["state_checksum"], read_file(out / "energy.csv"),
+          read_file(out / "snapshots" / "snapshots.xdmf")};
+}
+
+void expect_same(const Finished& a, const Finished& b) {
+  EXPECT_EQ(a.checksum, b.checksum);
+  EXPECT_EQ(a.energy_csv, b.energy_csv);
+  EXPECT_EQ(a.xdmf, b.xdmf);
+}
+
+class Restart : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    scenario_ = write_scenario(dir_, kTinyScenario);
+    const Result plan = run_hvisim("check --json " + scenario_.string());
+    ASSERT_EQ(plan.exit_code, 0) << plan.output;
+    const nlohmann::json d = nlohmann::json::parse(plan.output);
+    steps_ = d["steps"];
+    checkpoint_every_ = d["checkpoint_every_steps"];
+    ASSERT_GT(checkpoint_every_, 10);
+    ASSERT_GT(steps_, 3 * checkpoint_every_);
+    const Result r = run_hvisim("run -q -j 2 " + scenario_.string() + " -o " + (dir_ / "straight").string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    straight_ = finished_run(dir_ / "straight");
+  }
+
+  fs::path dir_, scenario_;
+  std::int64_t steps_ = 0, checkpoint_every_ = 0;
+  Finished straight_;
+};
+
+TEST_F(Restart, InterruptedRunResumesBitwiseIdenticalOnTheSameAndAnotherThreadCount) {
+  for (int threads : {2, 1}) {
+    const fs::path out = dir_ / ("interrupted" + std::to_string(threads));
+    const std::int64_t at = checkpoint_every_ + checkpoint_every_ / 2;  // between two cadence checkpoints
+    Result r = run_hvisim("run -q -j 2 " + scenario_.string() + " -o " + out.string(),
+                          "HVISIM_FAULT_INJECT=interrupt@" + std::to_string(at));
+    ASSERT_EQ(r.exit_code, 128 + 2) << r.output;  // SIGINT
+    EXPECT_NE(r.output.find("hvisim run --resume " + out.string()), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    r = run_hvisim("run -q --resume " + out.string() + " -j " + std::to_string(threads));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    expect_same(finished_run(out), straight_);
+  }
+}
+
+TEST_F(Restart, CrashWhileWritingACheckpointLeavesThePreviousOneUsable) {
+  const fs::path out = dir_ / "crashed";
+  // Dies half-way through writing the second cadence checkpoint.
+  Result r = run_hvisim("run -q -j 2 " + scenario_.string() + " -o " + out.string(),
+                        "HVISIM_FAULT_INJECT=checkpoint-write@" + std::to_string(2 * checkpoint_every_));
+  ASSERT_EQ(r.exit_code, 137) << r.output;
+  r = run_hvisim("run -q --resume " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same(finished_run(out), straight_);
+}
+
+TEST_F(Restart, DamagedNewestCheckpointIsSkippedWithAWarning) {
+  const fs::path out = dir_ / "damaged";
+  Result r = run_hvisim("run -q -j 2 " + scenario_.string() + " -o " + out.string(),
+                        "HVISIM_FAULT_INJECT=interrupt@" + std::to_string(checkpoint_every_ + 3));
+  ASSERT_EQ(r.exit_code, 130) << r.output;
+  std::ofstream(out / "checkpoints" / "checkpoint_999999999999.h5") << "not a checkpoint";
+  r = run_hvisim("run --resume " + out.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipping"), std::string::npos) << r.output;
+  expect_same(finished_run(out), straight_);
+}
+
+TEST(RestartErrors, ResumeWithoutCheckpointsOrWithOverridesIsBadInput) {
+  const fs::path dir = fresh_dir("resume_errors");
+  Result r = run_hvisim("run --resume " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("no checkpoint"), std::string::npos) << r.output;
+  r = run_hvisim("run --resume " + dir.string() + " --set model.spacing=1mm");
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_hvisim("run");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(InstabilityGuard, ATimeStepFarTooLargeStopsTheRunWithExitCode3AndAReason) {
+  const fs::path dir = fresh_dir("unstable");
+  const fs::path file = write_scenario(dir, kTinyScenario);
+  // 50x the automatic step: particles interpenetrate and energy explodes within a few steps.
+  const Result r = run_hvisim("run -q " + file.string() + " -o " + (dir / "out").string() +
+                              " --set run.dt=15ns --set run.energy_every=15ns");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("unstable at step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("time step is too large"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("last good checkpoint"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "checkpoints" / "checkpoint_000000000000.h5"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace hvisim

@@ -1,0 +1,1 @@
+hvisim_add_gtest(checkpoint_tests SOURCES checkpoint_test.cpp LIBS hvisim_checkpoint hvisim_io)
