@@ -6,7 +6,10 @@ Runs hvisim, then checks from summary.json and the last snapshot (read with h5py
   energy drift <= 1e-3, momentum error <= 1e-9, bonds broke,
   perforation: more than half of the projectile's particles are behind the plate's
   rear face, and no plate particle is left within half a projectile radius of the
-  shot line inside the plate.
+  shot line inside the plate;
+  analysis (analysis.json, written by the run): the bumper hole is larger than the
+  projectile, the debris cloud's leading edge moves at 0.7-1.05 x the impact speed,
+  and the fragments' masses add up to the total.
 Exit 0 on success, 1 on failure, 77 (skip) without h5py.
 """
 import argparse
@@ -65,6 +68,15 @@ def main():
     near_axis = np.hypot(plate_pos[:, 0], plate_pos[:, 1]) < 0.5 * radius
     left = int(np.sum(in_band & near_axis))
     check(left == 0, f"{left} plate particles left in the hole (within R/2 of the shot line)")
+    analysis = json.loads((out / "analysis.json").read_text())
+    hole = analysis["bumper_hole"]["diameter_m"]
+    check(hole > 2 * radius, f"bumper hole {hole * 1e3:.2f} mm > projectile diameter {2 * radius * 1e3:.2f} mm")
+    speed = resolved["projectile"]["speed"]
+    front = analysis["debris_cloud"]["leading_edge_velocity_m_s"] / speed
+    check(0.7 <= front <= 1.05, f"leading edge at {front:.3f} x the impact speed (0.7-1.05)")
+    masses = analysis["mass_check"]
+    check(abs(masses["fragments_sum_kg"] - masses["total_kg"]) <= 1e-9 * masses["total_kg"],
+          "fragment masses add up to the total")
     print(f"particle-steps/s: {summary['particle_steps_per_second']:.3g} on {summary['threads']} threads")
     return 1 if failures else 0
 
