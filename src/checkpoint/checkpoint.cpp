@@ -3,6 +3,7 @@
 #include "core/fault_injection.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/xyz_columns.hpp"
 
 #include <fmt/format.h>
 
@@ -20,30 +21,6 @@ std::string file_name_for(std::int64_t step) { return fmt::format("checkpoint_{:
 // Fault injection (core/fault_injection.hpp): die with half of the checkpoint written.
 void maybe_die_mid_write(std::int64_t step) {
   if (fault_requested("checkpoint-write", step)) std::_Exit(137);
-}
-
-std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b,
-                               const std::vector<double>& c) {
-  std::vector<double> out(3 * a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    out[3 * i] = a[i];
-    out[3 * i + 1] = b[i];
-    out[3 * i + 2] = c[i];
-  }
-  return out;
-}
-
-void split(const std::vector<double>& xyz, std::vector<double>& a, std::vector<double>& b,
-           std::vector<double>& c) {
-  const std::size_t n = xyz.size() / 3;
-  a.resize(n);
-  b.resize(n);
-  c.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    a[i] = xyz[3 * i];
-    b[i] = xyz[3 * i + 1];
-    c[i] = xyz[3 * i + 2];
-  }
 }
 
 }  // namespace
@@ -86,13 +63,14 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     f.write("snapshot_times", c.snapshot_times_s.data(), c.snapshot_times_s.size(), 0, "s");
     f.write("snapshot_particle_counts", c.snapshot_counts.data(), c.snapshot_counts.size(), 0, "1");
     f.write("id", s.id.data(), n, 0, "1");
-    const auto position = interleave(s.x_m, s.y_m, s.z_m);
-    f.write("position", position.data(), n, 3, "m");
+    std::vector<double> xyz;
+    io::interleave_xyz(s.x_m, s.y_m, s.z_m, xyz);
+    f.write("position", xyz.data(), n, 3, "m");
     maybe_die_mid_write(c.step);
-    const auto velocity = interleave(s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s);
-    f.write("velocity", velocity.data(), n, 3, "m/s");
-    const auto original = interleave(s.x0_m, s.y0_m, s.z0_m);
-    f.write("original_position", original.data(), n, 3, "m");
+    io::interleave_xyz(s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s, xyz);
+    f.write("velocity", xyz.data(), n, 3, "m/s");
+    io::interleave_xyz(s.x0_m, s.y0_m, s.z0_m, xyz);
+    f.write("original_position", xyz.data(), n, 3, "m");
     f.write("body", s.body.data(), n, 0, "1");
     f.write("material", s.material.data(), n, 0, "1");
     f.write("fixed", s.fixed.data(), n, 0, "1");
@@ -137,9 +115,9 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     const auto ids = f.read<std::uint64_t>("id", 0);
     s.resize(ids.size());
     s.id = ids;
-    split(f.read<double>("position", 3), s.x_m, s.y_m, s.z_m);
-    split(f.read<double>("velocity", 3), s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s);
-    split(f.read<double>("original_position", 3), s.x0_m, s.y0_m, s.z0_m);
+    io::split_xyz(f.read<double>("position", 3), s.x_m, s.y_m, s.z_m);
+    io::split_xyz(f.read<double>("velocity", 3), s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s);
+    io::split_xyz(f.read<double>("original_position", 3), s.x0_m, s.y0_m, s.z0_m);
     s.body = f.read<std::int32_t>("body", 0);
     s.material = f.read<std::int32_t>("material", 0);
     s.fixed = f.read<std::uint8_t>("fixed", 0);

@@ -1,6 +1,8 @@
 // read_snapshot: the HDF5 C API counterpart of SnapshotSeries::write.
 #include "io/snapshot_reader.hpp"
 
+#include "io/xyz_columns.hpp"
+
 #include <fmt/format.h>
 #include <hdf5.h>
 
@@ -100,20 +102,6 @@ class SnapshotFileReader {
   Id file_;
 };
 
-// Splits a count x 3 row-major array into three columns.
-void split(const std::vector<double>& xyz, std::vector<double>& x, std::vector<double>& y,
-           std::vector<double>& z) {
-  const std::size_t n = xyz.size() / 3;
-  x.resize(n);
-  y.resize(n);
-  z.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = xyz[3 * i];
-    y[i] = xyz[3 * i + 1];
-    z[i] = xyz[3 * i + 2];
-  }
-}
-
 }  // namespace
 
 Snapshot read_snapshot(const std::filesystem::path& path) {
@@ -126,12 +114,12 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   const auto require_rows = [&](const char* name) {
     if (rows != n) file.fail(name, fmt::format("{} rows, expected {}", rows, n));
   };
-  split(file.dataset<double>("position", H5T_NATIVE_DOUBLE, 3, rows), s.x_m, s.y_m, s.z_m);
+  split_xyz(file.dataset<double>("position", H5T_NATIVE_DOUBLE, 3, rows), s.x_m, s.y_m, s.z_m);
   require_rows("position");
-  split(file.dataset<double>("velocity", H5T_NATIVE_DOUBLE, 3, rows), s.vx_m_per_s, s.vy_m_per_s,
-        s.vz_m_per_s);
+  split_xyz(file.dataset<double>("velocity", H5T_NATIVE_DOUBLE, 3, rows), s.vx_m_per_s, s.vy_m_per_s,
+            s.vz_m_per_s);
   require_rows("velocity");
-  split(file.dataset<double>("original_position", H5T_NATIVE_DOUBLE, 3, rows), s.x0_m, s.y0_m, s.z0_m);
+  split_xyz(file.dataset<double>("original_position", H5T_NATIVE_DOUBLE, 3, rows), s.x0_m, s.y0_m, s.z0_m);
   require_rows("original_position");
   s.body = file.dataset<std::int32_t>("body", H5T_NATIVE_INT32, 0, rows);
   require_rows("body");

@@ -42,6 +42,14 @@ void Diagnostics::file_error(std::string_view message) {
   messages_.push_back(fmt::format("{}: {}", source_name_, message));
 }
 
+void Diagnostics::key_error(const toml::table& root, const std::string& key_path, std::string_view message) {
+  if (const toml::node* value = root.at_path(key_path).node()) {
+    value_error(key_path, *value, message);
+  } else {
+    file_error(fmt::format("{}: {}", key_path, message));
+  }
+}
+
 void Diagnostics::override_error(std::string_view override_text, std::string_view message) {
   messages_.push_back(fmt::format("--set {}: {}", override_text, message));
 }

@@ -28,6 +28,9 @@ class Diagnostics {
   // "file: message".
   void file_error(std::string_view message);
 
+  // value_error() for the value at key_path in root, or file_error() naming key_path if it is absent.
+  void key_error(const toml::table& root, const std::string& key_path, std::string_view message);
+
   // "--set text: message".
   void override_error(std::string_view override_text, std::string_view message);
 

@@ -32,15 +32,6 @@ double smallest_dimension_m(const ProjectileSpec& projectile) {
 
 std::string length_text(double value_m) { return units::format_si(value_m, units::kLength); }
 
-void report_at(const toml::table& root, const std::string& key_path, std::string_view message,
-               Diagnostics& diagnostics) {
-  if (const toml::node* value = root.at_path(key_path).node()) {
-    diagnostics.value_error(key_path, *value, message);
-  } else {
-    diagnostics.file_error(fmt::format("{}: {}", key_path, message));
-  }
-}
-
 }  // namespace
 
 void check_consistency(const Scenario& scenario, const toml::table& root, Diagnostics& diagnostics) {
@@ -49,10 +40,9 @@ void check_consistency(const Scenario& scenario, const toml::table& root, Diagno
   for (std::size_t i = 0; i < scenario.plates.size(); ++i) {
     const PlateSpec& plate = scenario.plates[i];
     if (extent_m > 0.0 && plate.width_m > 0.0 && extent_m >= plate.width_m)
-      report_at(root, fmt::format("plate[{}].width", i),
-                fmt::format("the plate must be wider than the projectile, which is {} across",
-                            length_text(extent_m)),
-                diagnostics);
+      diagnostics.key_error(root, fmt::format("plate[{}].width", i),
+                            fmt::format("the plate must be wider than the projectile, which is {} across",
+                                        length_text(extent_m)));
   }
 
   const double spacing_m = scenario.model.spacing_m;
@@ -61,18 +51,17 @@ void check_consistency(const Scenario& scenario, const toml::table& root, Diagno
   for (std::size_t i = 0; i < scenario.plates.size(); ++i) {
     const double thickness_m = scenario.plates[i].thickness_m;
     if (thickness_m > 0.0 && spacing_m >= thickness_m)
-      report_at(root, spacing_path,
-                fmt::format("the particle spacing ({}) must be smaller than the thickness of plate[{}] ({})",
-                            length_text(spacing_m), i, length_text(thickness_m)),
-                diagnostics);
+      diagnostics.key_error(
+          root, spacing_path,
+          fmt::format("the particle spacing ({}) must be smaller than the thickness of plate[{}] ({})",
+                      length_text(spacing_m), i, length_text(thickness_m)));
   }
   const double smallest_m = smallest_dimension_m(scenario.projectile);
   if (smallest_m > 0.0 && spacing_m >= smallest_m)
-    report_at(
+    diagnostics.key_error(
         root, spacing_path,
         fmt::format("the particle spacing ({}) must be smaller than the projectile's smallest dimension ({})",
-                    length_text(spacing_m), length_text(smallest_m)),
-        diagnostics);
+                    length_text(spacing_m), length_text(smallest_m)));
 }
 
 }  // namespace hvisim

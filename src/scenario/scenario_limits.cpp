@@ -22,15 +22,6 @@ double projectile_volume_m3(const ProjectileSpec& projectile) {
   return 0.0;
 }
 
-void report(const toml::table& root, const std::string& key_path, std::string_view message,
-            Diagnostics& diagnostics) {
-  if (const toml::node* value = root.at_path(key_path).node()) {
-    diagnostics.value_error(key_path, *value, message);
-  } else {
-    diagnostics.file_error(fmt::format("{}: {}", key_path, message));
-  }
-}
-
 }  // namespace
 
 double estimated_particles(const Scenario& scenario) {
@@ -44,25 +35,23 @@ double estimated_particles(const Scenario& scenario) {
 
 void check_limits(const Scenario& scenario, const toml::table& root, Diagnostics& diagnostics) {
   if (const double particles = estimated_particles(scenario); particles > kMaxParticles)
-    report(
+    diagnostics.key_error(
         root, root.at_path("model.spacing") ? "model.spacing" : "model.sigma",
         fmt::format("the bodies would hold about {:.3g} particles, more than hvisim's limit of 2^31: use a "
                     "larger spacing or smaller bodies",
-                    particles),
-        diagnostics);
+                    particles));
 
   const RunSpec& run = scenario.run;
   for (const auto& [key, value_s] :
        {std::pair{"run.end_time", run.end_time_s}, std::pair{"run.snapshot_every", run.snapshot_every_s},
         std::pair{"run.energy_every", run.energy_every_s}})
     if (value_s > kMaxSimulatedTime_s && root.at_path(key))
-      report(root, key, fmt::format("must be at most {} s", kMaxSimulatedTime_s), diagnostics);
+      diagnostics.key_error(root, key, fmt::format("must be at most {} s", kMaxSimulatedTime_s));
 
   if (run.dt_s && *run.dt_s > 0.0 && run.end_time_s > 0.0 && run.end_time_s / *run.dt_s > kMaxSteps)
-    report(root, "run.dt",
-           fmt::format("end_time / dt = {:.3g} steps, more than the limit of {:.0e}",
-                       run.end_time_s / *run.dt_s, kMaxSteps),
-           diagnostics);
+    diagnostics.key_error(root, "run.dt",
+                          fmt::format("end_time / dt = {:.3g} steps, more than the limit of {:.0e}",
+                                      run.end_time_s / *run.dt_s, kMaxSteps));
 }
 
 }  // namespace hvisim
