@@ -72,6 +72,7 @@ std::filesystem::path checkpoint_session(RunSession& session) {
     c.snapshot_times_s.push_back(session.snapshots->frame_time_s(k));
     c.snapshot_counts.push_back(session.snapshots->frame_count(k));
   }
+  session.energy_log->flush();  // energy.csv on disk reaches the checkpoint's time
   session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c);
   return session.last_checkpoint;
 }
@@ -103,6 +104,7 @@ SessionResult run_session(RunSession& session) {
       if (auto problem = find_instability(sim, audit, session.statistics.initial_energy_J, max_drift,
                                           session.body_names)) {
         update_wall_time();
+        session.energy_log->flush();
         return {SessionEnd::unstable, 0, *problem};
       }
       session.energy_log->append(energy_row(audit));
@@ -123,6 +125,7 @@ SessionResult run_session(RunSession& session) {
     progress.update(step, sim.time_s());
   }
   update_wall_time();
+  session.energy_log->flush();
   progress.finish(sim.steps_done(), sim.time_s());
   return {SessionEnd::finished, 0, ""};
 }

@@ -8,25 +8,18 @@
 #include <cstdlib>
 #include <fstream>
 
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace hvisim::io {
 
-EnergyLog::EnergyLog(std::filesystem::path path, const char* mode)
-    : path_(std::move(path)), file_(std::fopen(path_.c_str(), mode)) {
-  if (!file_) {
-    throw std::runtime_error(
-        fmt::format("cannot open energy log {}: {}", path_.string(), std::strerror(errno)));
-  }
+EnergyLog::EnergyLog(std::filesystem::path path, std::string content)
+    : path_(std::move(path)), content_(std::move(content)) {
+  flush();
 }
 
-EnergyLog::EnergyLog(std::filesystem::path path) : EnergyLog(std::move(path), "w") {
-  write_line(fmt::format("{}\n", kHeader));
-}
+EnergyLog::EnergyLog(std::filesystem::path path) : EnergyLog(std::move(path), fmt::format("{}\n", kHeader)) {}
 
 EnergyLog EnergyLog::continue_after(std::filesystem::path path, double up_to_time_s) {
   std::ifstream in(path);
@@ -39,21 +32,38 @@ EnergyLog EnergyLog::continue_after(std::filesystem::path path, double up_to_tim
     if (line.find(',') == std::string::npos || t > up_to_time_s) break;
     kept += line + "\n";
   }
-  in.close();
-  write_file_atomically(path, kept);
-  return EnergyLog(std::move(path), "a");
+  return EnergyLog(std::move(path), std::move(kept));
+}
+
+EnergyLog::EnergyLog(EnergyLog&& other) noexcept
+    : path_(std::move(other.path_)),
+      content_(std::move(other.content_)),
+      pending_(std::exchange(other.pending_, false)),
+      last_commit_(other.last_commit_) {}
+
+EnergyLog::~EnergyLog() {
+  try {
+    if (pending_) flush();
+  } catch (const std::exception&) {
+    // A destructor must not throw; the run calls flush() itself where errors matter.
+  }
 }
 
 void EnergyLog::append(const EnergyRow& row) {
-  write_line(fmt::format("{},{},{},{},{},{},{},{},{},{}\n", row.time_s, row.kinetic_J, row.pair_J, row.bond_J,
-                         row.broken_J, row.total_J, row.px, row.py, row.pz, row.bonds_intact));
+  content_ += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", row.time_s, row.kinetic_J, row.pair_J,
+                          row.bond_J, row.broken_J, row.total_J, row.px, row.py, row.pz, row.bonds_intact);
+  pending_ = true;
+  if (std::chrono::steady_clock::now() - last_commit_ >= std::chrono::seconds(1)) flush();
 }
 
-void EnergyLog::write_line(const std::string& line) {
-  if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() || std::fflush(file_.get()) != 0) {
-    throw std::runtime_error(
-        fmt::format("cannot write energy log {}: {}", path_.string(), std::strerror(errno)));
+void EnergyLog::flush() {
+  try {
+    write_file_atomically(path_, content_);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("cannot write energy log {}: {}", path_.string(), e.what()));
   }
+  pending_ = false;
+  last_commit_ = std::chrono::steady_clock::now();
 }
 
 }  // namespace hvisim::io

@@ -1,12 +1,12 @@
-// Energy and momentum log of a run: one CSV row per sample, flushed as it is written so a
-// crash loses at most the row being written. Numbers use the shortest representation that
-// reads back to the same double.
+// Energy and momentum log of a run: one CSV row per sample. The file is only ever replaced
+// whole (atomically), so no reader sees a half-written row; rows reach the disk at least
+// once per second and at every flush() (the run flushes before each checkpoint). Numbers
+// use the shortest representation that reads back to the same double.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 
 namespace hvisim::io {
@@ -25,27 +25,33 @@ class EnergyLog {
       "time_s,kinetic_J,pair_J,bond_J,broken_J,total_J,px_kg_m_per_s,py_kg_m_per_s,pz_kg_m_per_s,bonds_"
       "intact";
 
-  // Creates (or truncates) `path` and writes the header. Throws std::runtime_error naming the path.
+  // Creates (or replaces) `path` with the header. Throws std::runtime_error naming the path.
   explicit EnergyLog(std::filesystem::path path);
 
   // Continues the log of an interrupted run: keeps the header and the rows with
-  // time_s <= up_to_time_s (rewriting the file atomically), then appends after them.
+  // time_s <= up_to_time_s, and appends after them.
   static EnergyLog continue_after(std::filesystem::path path, double up_to_time_s);
 
-  // Appends one row and flushes it. Throws std::runtime_error naming the path.
+  EnergyLog(EnergyLog&& other) noexcept;  // the moved-from log owns nothing and writes nothing
+  EnergyLog& operator=(EnergyLog&&) = delete;
+  ~EnergyLog();  // commits what is pending (errors are dropped: call flush() to see them)
+
+  // Adds one row. The file is rewritten atomically (temporary name + rename) at most once
+  // per second of wall time, so a reader never sees half a row; flush() commits at once.
   void append(const EnergyRow& row);
+
+  // Writes every row so far to the file now. Throws std::runtime_error naming the path.
+  void flush();
 
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-  };
-  EnergyLog(std::filesystem::path path, const char* mode);
-  void write_line(const std::string& line);
+  EnergyLog(std::filesystem::path path, std::string content);
 
   std::filesystem::path path_;
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  std::string content_;   // the whole file
+  bool pending_ = false;  // rows not yet on disk
+  std::chrono::steady_clock::time_point last_commit_;
 };
 
 }  // namespace hvisim::io

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -24,7 +25,7 @@ TEST(EnergyLog, WritesTheHeaderAtOnce) {
             "bonds_intact\n");
 }
 
-TEST(EnergyLog, RowsAreFlushedAndRoundTripExactly) {
+TEST(EnergyLog, FlushedRowsRoundTripExactly) {
   const TempFolder folder;
   EnergyLog log(folder.path() / "energy.csv");
   const EnergyRow row{1e-7, 0.1,   -2.5e-300, 1.0 / 3.0,       0.0, 12345.678901234567,
@@ -32,6 +33,7 @@ TEST(EnergyLog, RowsAreFlushedAndRoundTripExactly) {
   log.append(row);
   log.append(EnergyRow{2e-7, 1, 2, 3, 4, 10, 0, 0, 0, 0});
 
+  log.flush();
   std::istringstream lines(read_text(log.path()));  // read while the log is still open
   std::string header, first, second, extra;
   std::getline(lines, header);
@@ -65,13 +67,39 @@ TEST(EnergyLog, ThrowsNamingThePathWhenItCannotBeOpened) {
 }
 
 TEST(EnergyLog, ThrowsNamingThePathWhenAWriteFails) {
-  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const TempFolder folder;
+  const auto path = folder.path() / "energy.csv";
+  EnergyLog log(path);
+  log.append(EnergyRow{1e-7, 1, 2, 3, 4, 10, 0, 0, 0, 0});
+  std::filesystem::remove(path);
+  std::filesystem::create_directory(path);  // a folder where the file was: the rename must fail
   try {
-    const EnergyLog log("/dev/full");  // flushing the header fails: no space left on device
+    log.flush();
     FAIL() << "no exception";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("/dev/full"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(path.string()), std::string::npos) << error.what();
   }
+}
+
+TEST(EnergyLog, TheFileIsAlwaysWholeAndContinuesAfterAGivenTime) {
+  const TempFolder folder;
+  const auto path = folder.path() / "energy.csv";
+  {
+    EnergyLog log(path);
+    for (int k = 0; k < 5; ++k) log.append(EnergyRow{1e-7 * k, 1, 2, 3, 4, 10, 0, 0, 0, k});
+  }  // the destructor commits the pending rows
+  const std::string written = read_text(path);
+  EXPECT_EQ(std::count(written.begin(), written.end(), '\n'), 6);
+  {
+    EnergyLog log = EnergyLog::continue_after(path, 2e-7);
+    log.append(EnergyRow{9e-7, 1, 2, 3, 4, 10, 0, 0, 0, 9});
+    log.flush();
+  }
+  const std::string text = read_text(path);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);  // header, t = 0, 1e-7, 2e-7, 9e-7
+  EXPECT_NE(text.find("\n9e-07,"), std::string::npos) << text;
+  for (const auto& entry : std::filesystem::directory_iterator(folder.path()))
+    EXPECT_EQ(entry.path().filename(), "energy.csv") << "temporary file left behind";
 }
 
 }  // namespace
