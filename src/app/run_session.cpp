@@ -60,20 +60,18 @@ void record_audit(RunStatistics& st, const EnergyAudit& a) {
 
 std::filesystem::path checkpoint_session(RunSession& session) {
   const Simulation& sim = *session.sim;
-  Checkpoint c;
+  CheckpointHeader c;
   c.resolved_scenario_toml = session.resolved_scenario_toml;
   c.step = sim.steps_done();
   c.time_s = sim.time_s();
   c.broken_slots = sim.broken_slots();
-  c.state = sim.state();
-  c.bonds = sim.bonds();
   c.statistics = session.statistics;
   for (std::size_t k = 0; k < session.snapshots->frames_written(); ++k) {
     c.snapshot_times_s.push_back(session.snapshots->frame_time_s(k));
     c.snapshot_counts.push_back(session.snapshots->frame_count(k));
   }
   session.energy_log->flush();  // energy.csv on disk reaches the checkpoint's time
-  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c);
+  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c, sim.state(), sim.bonds());
   return session.last_checkpoint;
 }
 

@@ -37,11 +37,11 @@ std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path&
   return files;
 }
 
-std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c, int keep) {
+std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const CheckpointHeader& c,
+                                       const ParticleState& s, const BondSlots& bonds, int keep) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path final_path = dir / file_name_for(c.step);
   const std::filesystem::path temporary = io::temporary_path_for(final_path);
-  const ParticleState& s = c.state;
   const std::size_t n = s.size();
   {
     io::Hdf5File f = io::Hdf5File::create(temporary);
@@ -75,7 +75,7 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     f.write("material", s.material.data(), n, 0, "1");
     f.write("fixed", s.fixed.data(), n, 0, "1");
     f.write("broken_energy", s.broken_energy_J.data(), n, 0, "J");
-    f.write("bond_partner", c.bonds.partner.data(), n, kMaxBondsPerParticle, "storage index");
+    f.write("bond_partner", bonds.partner.data(), n, kMaxBondsPerParticle, "storage index");
     f.close();
   }
   io::commit_temporary(temporary, final_path);

@@ -29,16 +29,20 @@ struct RunStatistics {
   double wall_time_s = 0;  // summed over all sessions of the run
 };
 
-struct Checkpoint {
+// Everything in a checkpoint but the particle arrays.
+struct CheckpointHeader {
   std::string resolved_scenario_toml;  // the scenario exactly as the run used it
   std::int64_t step = 0;
   double time_s = 0;
   std::uint64_t broken_slots = 0;  // bond slots cleared so far (2 per broken bond)
-  ParticleState state;             // positions, velocities, ids, bodies, ... (forces are recomputed)
-  BondSlots bonds;
   RunStatistics statistics;
   std::vector<double> snapshot_times_s;  // snapshots written so far, in order
   std::vector<std::uint64_t> snapshot_counts;
+};
+
+struct Checkpoint : CheckpointHeader {
+  ParticleState state;  // positions, velocities, ids, bodies, ... (forces are recomputed)
+  BondSlots bonds;
 };
 
 struct CheckpointError : std::runtime_error {
@@ -46,8 +50,9 @@ struct CheckpointError : std::runtime_error {
 };
 
 // Writes dir/checkpoint_<step>.h5 atomically and removes all but the newest `keep` checkpoints.
-std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const Checkpoint& checkpoint,
-                                       int keep = 2);
+// The particle arrays are written straight from the running simulation, without a copy.
+std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const CheckpointHeader& header,
+                                       const ParticleState& state, const BondSlots& bonds, int keep = 2);
 
 // Reads a checkpoint; throws CheckpointError for a missing, foreign, damaged or
 // wrong-version file, naming the file and what is wrong.

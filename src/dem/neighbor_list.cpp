@@ -48,10 +48,8 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
   for (std::size_t i = 0; i < n; ++i) ++bucket_start_[bucket_of_[i] + 1];
   for (std::uint32_t b = 0; b < table; ++b) bucket_start_[b + 1] += bucket_start_[b];
   sorted_.resize(n);
-  {
-    std::vector<std::uint32_t> fill(bucket_start_.begin(), bucket_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted_[fill[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  fill_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
 
   const double r2max = radius_m * radius_m;
   // Visits every particle j != i in the 27 cells around i that is closer than the radius.

@@ -41,6 +41,7 @@ class NeighborListBuilder {
   std::vector<std::uint32_t> bucket_of_;
   std::vector<std::uint32_t> bucket_start_;
   std::vector<std::uint32_t> sorted_;
+  std::vector<std::uint32_t> fill_;  // next free slot per bucket during the counting sort
   std::vector<std::uint64_t> counts_;
 };
 

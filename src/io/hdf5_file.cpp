@@ -8,8 +8,15 @@
 namespace hvisim::io {
 namespace {
 
-// Deepest description on HDF5's error stack (it carries the system error, e.g. "No space left").
-std::string hdf5_reason() {
+// HDF5 prints its error stack to stderr by default; we report errors ourselves.
+void silence_hdf5() {
+  static const bool silenced = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
+  (void)silenced;
+}
+
+}  // namespace
+
+std::string hdf5_error_reason() {
   std::string description = "no detail from HDF5";
   const H5E_walk2_t keep_first = [](unsigned depth, const H5E_error2_t* error, void* out) -> herr_t {
     if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
@@ -19,27 +26,11 @@ std::string hdf5_reason() {
   return description;
 }
 
-// Closes an HDF5 object id at scope exit.
-struct Closer {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Closer() {
-    if (id >= 0) close(id);
-  }
-};
-
-// HDF5 prints its error stack to stderr by default; we report errors ourselves.
-void silence_hdf5() {
-  static const bool silenced = [] { return H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0; }();
-  (void)silenced;
-}
-
-}  // namespace
-
 Hdf5File Hdf5File::create(const std::filesystem::path& path) {
   silence_hdf5();
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error(fmt::format("cannot create {}: {}", path.string(), hdf5_reason()));
+  if (id < 0)
+    throw std::runtime_error(fmt::format("cannot create {}: {}", path.string(), hdf5_error_reason()));
   return Hdf5File(id, path);
 }
 
@@ -49,7 +40,7 @@ Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
     throw std::runtime_error(
         fmt::format("{} is not an HDF5 file (missing, foreign or damaged)", path.string()));
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", path.string(), hdf5_reason()));
+  if (id < 0) throw std::runtime_error(fmt::format("cannot open {}: {}", path.string(), hdf5_error_reason()));
   return Hdf5File(id, path);
 }
 
@@ -68,34 +59,34 @@ void Hdf5File::close() {
 }
 
 void Hdf5File::fail(std::string_view what) const {
-  throw std::runtime_error(fmt::format("{}: {}: {}", path_.string(), what, hdf5_reason()));
+  throw std::runtime_error(fmt::format("{}: {}: {}", path_.string(), what, hdf5_error_reason()));
 }
 
 void Hdf5File::write_raw(std::string_view name, hid_t type, const void* data, std::size_t rows,
                          std::size_t columns, std::string_view units) {
   const std::string n(name);
   const std::array<hsize_t, 2> dims{rows, columns};
-  Closer space{H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), H5Sclose};
-  if (space.id < 0) fail("dataspace of " + n);
-  Closer set{H5Dcreate2(id_, n.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose};
-  if (set.id < 0) fail("creating dataset " + n);
-  if (rows > 0 && H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  Hdf5Id space(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), H5Sclose);
+  if (space.get() < 0) fail("dataspace of " + n);
+  Hdf5Id set(H5Dcreate2(id_, n.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0) fail("creating dataset " + n);
+  if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail("writing dataset " + n);
-  Closer str{H5Tcopy(H5T_C_S1), H5Tclose};
-  H5Tset_size(str.id, units.size() + 1);
-  Closer scalar{H5Screate(H5S_SCALAR), H5Sclose};
-  Closer attr{H5Acreate2(set.id, "units", str.id, scalar.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  Hdf5Id str(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(str.get(), units.size() + 1);
+  Hdf5Id scalar(H5Screate(H5S_SCALAR), H5Sclose);
+  Hdf5Id attr(H5Acreate2(set.get(), "units", str.get(), scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   const std::string u(units);
-  if (attr.id < 0 || H5Awrite(attr.id, str.id, u.c_str()) < 0) fail("units of " + n);
+  if (attr.get() < 0 || H5Awrite(attr.get(), str.get(), u.c_str()) < 0) fail("units of " + n);
 }
 
 std::size_t Hdf5File::element_count(std::string_view name, std::size_t columns) const {
   const std::string n(name);
-  Closer set{H5Dopen2(id_, n.c_str(), H5P_DEFAULT), H5Dclose};
-  if (set.id < 0) fail("missing dataset " + n);
-  Closer space{H5Dget_space(set.id), H5Sclose};
+  Hdf5Id set(H5Dopen2(id_, n.c_str(), H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0) fail("missing dataset " + n);
+  Hdf5Id space(H5Dget_space(set.get()), H5Sclose);
   std::array<hsize_t, 2> dims{0, 0};
-  const int rank = H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+  const int rank = H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   if (rank != (columns == 0 ? 1 : 2) || (columns != 0 && dims[1] != columns))
     fail(fmt::format("dataset {} has an unexpected shape", n));
   return static_cast<std::size_t>(dims[0]) * (columns == 0 ? 1 : columns);
@@ -103,18 +94,18 @@ std::size_t Hdf5File::element_count(std::string_view name, std::size_t columns) 
 
 void Hdf5File::read_raw(std::string_view name, hid_t type, void* out) const {
   const std::string n(name);
-  Closer set{H5Dopen2(id_, n.c_str(), H5P_DEFAULT), H5Dclose};
-  if (set.id < 0 || H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
+  Hdf5Id set(H5Dopen2(id_, n.c_str(), H5P_DEFAULT), H5Dclose);
+  if (set.get() < 0 || H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0)
     fail("reading dataset " + n);
 }
 
 namespace {
 
 void write_scalar_attribute(hid_t file, const std::string& name, hid_t type, const void* value) {
-  Closer scalar{H5Screate(H5S_SCALAR), H5Sclose};
-  Closer attr{H5Acreate2(file, name.c_str(), type, scalar.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
-  if (attr.id < 0 || H5Awrite(attr.id, type, value) < 0)
-    throw std::runtime_error(fmt::format("attribute {}: {}", name, hdf5_reason()));
+  Hdf5Id scalar(H5Screate(H5S_SCALAR), H5Sclose);
+  Hdf5Id attr(H5Acreate2(file, name.c_str(), type, scalar.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (attr.get() < 0 || H5Awrite(attr.get(), type, value) < 0)
+    throw std::runtime_error(fmt::format("attribute {}: {}", name, hdf5_error_reason()));
 }
 
 }  // namespace
@@ -128,10 +119,10 @@ void Hdf5File::set_attribute(std::string_view name, std::int64_t value) {
 }
 
 void Hdf5File::set_attribute(std::string_view name, std::string_view value) {
-  Closer str{H5Tcopy(H5T_C_S1), H5Tclose};
-  H5Tset_size(str.id, value.size() + 1);
+  Hdf5Id str(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(str.get(), value.size() + 1);
   const std::string v(value);
-  write_scalar_attribute(id_, std::string(name), str.id, v.c_str());
+  write_scalar_attribute(id_, std::string(name), str.get(), v.c_str());
 }
 
 bool Hdf5File::has_attribute(std::string_view name) const {
@@ -140,29 +131,29 @@ bool Hdf5File::has_attribute(std::string_view name) const {
 
 double Hdf5File::double_attribute(std::string_view name) const {
   const std::string n(name);
-  Closer attr{H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose};
+  Hdf5Id attr(H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose);
   double v = 0;
-  if (attr.id < 0 || H5Aread(attr.id, H5T_NATIVE_DOUBLE, &v) < 0) fail("missing attribute " + n);
+  if (attr.get() < 0 || H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail("missing attribute " + n);
   return v;
 }
 
 std::int64_t Hdf5File::integer_attribute(std::string_view name) const {
   const std::string n(name);
-  Closer attr{H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose};
+  Hdf5Id attr(H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose);
   std::int64_t v = 0;
-  if (attr.id < 0 || H5Aread(attr.id, H5T_NATIVE_INT64, &v) < 0) fail("missing attribute " + n);
+  if (attr.get() < 0 || H5Aread(attr.get(), H5T_NATIVE_INT64, &v) < 0) fail("missing attribute " + n);
   return v;
 }
 
 std::string Hdf5File::string_attribute(std::string_view name) const {
   const std::string n(name);
-  Closer attr{H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose};
-  if (attr.id < 0) fail("missing attribute " + n);
-  Closer type{H5Aget_type(attr.id), H5Tclose};
-  if (H5Tget_class(type.id) != H5T_STRING || H5Tis_variable_str(type.id) > 0)
+  Hdf5Id attr(H5Aopen(id_, n.c_str(), H5P_DEFAULT), H5Aclose);
+  if (attr.get() < 0) fail("missing attribute " + n);
+  Hdf5Id type(H5Aget_type(attr.get()), H5Tclose);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
     fail("attribute " + n + " is not a fixed-length string");
-  std::string value(H5Tget_size(type.id), '\0');
-  if (H5Aread(attr.id, type.id, value.data()) < 0) fail("reading attribute " + n);
+  std::string value(H5Tget_size(type.get()), '\0');
+  if (H5Aread(attr.get(), type.get(), value.data()) < 0) fail("reading attribute " + n);
   value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
   return value;
 }

@@ -14,6 +14,33 @@
 
 namespace hvisim::io {
 
+// Owns an HDF5 identifier and closes it with the matching H5?close function.
+class Hdf5Id {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Hdf5Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Hdf5Id(const Hdf5Id&) = delete;
+  Hdf5Id& operator=(const Hdf5Id&) = delete;
+  ~Hdf5Id() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t get() const { return id_; }
+  // Closes now and reports whether HDF5 succeeded (for a file, whose close flushes it).
+  bool close() {
+    const hid_t id = id_;
+    id_ = H5I_INVALID_HID;
+    return id < 0 || closer_(id) >= 0;
+  }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// The description of the deepest entry on HDF5's error stack (it carries the system
+// error, e.g. "No space left on device").
+std::string hdf5_error_reason();
+
 // HDF5 native type of a C++ element type.
 template <class T>
 hid_t hdf5_native_type();

@@ -1,6 +1,7 @@
 // read_snapshot: the HDF5 C API counterpart of SnapshotSeries::write.
 #include "io/snapshot_reader.hpp"
 
+#include "io/hdf5_file.hpp"
 #include "io/xyz_columns.hpp"
 
 #include <fmt/format.h>
@@ -15,23 +16,6 @@
 namespace hvisim::io {
 namespace {
 
-// Owns an HDF5 identifier (closed with the given H5?close).
-class Id {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  ~Id() {
-    if (id_ >= 0) closer_(id_);
-  }
-  hid_t get() const { return id_; }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
-
 class SnapshotFileReader {
  public:
   explicit SnapshotFileReader(const std::filesystem::path& path)
@@ -43,8 +27,8 @@ class SnapshotFileReader {
   // Reads a 1-D dataset or a rows x columns one, flattened row by row; `rows` receives dims[0].
   template <typename T>
   std::vector<T> dataset(const char* name, hid_t memory_type, std::size_t columns, std::size_t& rows) const {
-    Id set(check(H5Dopen2(file_.get(), name, H5P_DEFAULT), name), H5Dclose);
-    Id space(check(H5Dget_space(set.get()), name), H5Sclose);
+    Hdf5Id set(check(H5Dopen2(file_.get(), name, H5P_DEFAULT), name), H5Dclose);
+    Hdf5Id space(check(H5Dget_space(set.get()), name), H5Sclose);
     std::array<hsize_t, 2> dims{0, 0};
     const int rank = check(H5Sget_simple_extent_ndims(space.get()), name);
     if (rank != (columns == 0 ? 1 : 2)) fail(name, "unexpected rank");
@@ -59,15 +43,15 @@ class SnapshotFileReader {
 
   template <typename T>
   T scalar_attribute(const char* name, hid_t memory_type) const {
-    Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
+    Hdf5Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
     T value{};
     check(H5Aread(attribute.get(), memory_type, &value), name);
     return value;
   }
 
   std::vector<double> double_array_attribute(const char* name) const {
-    Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
-    Id space(check(H5Aget_space(attribute.get()), name), H5Sclose);
+    Hdf5Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
+    Hdf5Id space(check(H5Aget_space(attribute.get()), name), H5Sclose);
     const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), name);
     std::vector<double> values(static_cast<std::size_t>(n));
     if (n > 0) check(H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, values.data()), name);
@@ -75,9 +59,9 @@ class SnapshotFileReader {
   }
 
   std::vector<std::string> string_array_attribute(const char* name) const {
-    Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
-    Id space(check(H5Aget_space(attribute.get()), name), H5Sclose);
-    Id type(check(H5Aget_type(attribute.get()), name), H5Tclose);
+    Hdf5Id attribute(check(H5Aopen(file_.get(), name, H5P_DEFAULT), name), H5Aclose);
+    Hdf5Id space(check(H5Aget_space(attribute.get()), name), H5Sclose);
+    Hdf5Id type(check(H5Aget_type(attribute.get()), name), H5Tclose);
     const hssize_t n = check(H5Sget_simple_extent_npoints(space.get()), name);
     std::vector<std::string> out;
     if (n <= 0) return out;
@@ -99,7 +83,7 @@ class SnapshotFileReader {
 
  private:
   std::filesystem::path path_;
-  Id file_;
+  Hdf5Id file_;
 };
 
 }  // namespace

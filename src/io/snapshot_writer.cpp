@@ -12,42 +12,13 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/hdf5_file.hpp"
 
 namespace hvisim::io {
 namespace {
 
 constexpr std::string_view kFormatName = "hvisim-snapshot";
 constexpr std::int32_t kFormatVersion = 1;
-
-// Owns an HDF5 identifier and closes it with the matching H5?close function.
-class H5Id {
- public:
-  using Closer = herr_t (*)(hid_t);
-  H5Id(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  H5Id(const H5Id&) = delete;
-  H5Id& operator=(const H5Id&) = delete;
-  ~H5Id() {
-    if (id_ >= 0) closer_(id_);
-  }
-  hid_t get() const { return id_; }
-  // Closes now and reports whether HDF5 succeeded (for the file, whose close flushes it).
-  bool close() { return closer_(std::exchange(id_, H5I_INVALID_HID)) >= 0; }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
-
-// The description of the deepest entry on HDF5's error stack (it carries the system error).
-std::string innermost_hdf5_error() {
-  std::string description = "no HDF5 error detail";
-  const H5E_walk2_t keep_first = [](unsigned depth, const H5E_error2_t* error, void* out) -> herr_t {
-    if (depth == 0 && error->desc != nullptr) *static_cast<std::string*>(out) = error->desc;
-    return 0;
-  };
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_first, &description);
-  return description;
-}
 
 // Writes the datasets and attributes of one snapshot into a new HDF5 file; every failing
 // HDF5 call throws std::runtime_error naming `reported` (the final path) and the call.
@@ -65,8 +36,8 @@ class SnapshotFileWriter {
   void dataset(const char* name, hid_t file_type, hid_t memory_type, std::size_t count, std::size_t columns,
                const void* data, std::string_view units) {
     const std::array<hsize_t, 2> dims{count, columns};
-    H5Id space(check(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), name), H5Sclose);
-    H5Id set(
+    Hdf5Id space(check(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), name), H5Sclose);
+    Hdf5Id set(
         check(H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
               name),
         H5Dclose);
@@ -75,8 +46,8 @@ class SnapshotFileWriter {
   }
 
   void scalar_attribute(const char* name, hid_t file_type, hid_t memory_type, const void* value) {
-    H5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
-    H5Id attribute(
+    Hdf5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
+    Hdf5Id attribute(
         check(H5Acreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
         H5Aclose);
     check(H5Awrite(attribute.get(), memory_type, value), name);
@@ -84,8 +55,8 @@ class SnapshotFileWriter {
 
   void array_attribute(const char* name, const double* values, std::size_t count) {
     const hsize_t size = count;
-    H5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
-    H5Id attribute(
+    Hdf5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
+    Hdf5Id attribute(
         check(H5Acreate2(file_.get(), name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
         H5Aclose);
     if (count > 0) check(H5Awrite(attribute.get(), H5T_NATIVE_DOUBLE, values), name);
@@ -94,8 +65,8 @@ class SnapshotFileWriter {
   void string_attribute(hid_t owner, const char* name, std::string_view value) {
     const std::string text(value);
     const char* pointer = text.c_str();
-    H5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
-    H5Id attribute(
+    Hdf5Id space(check(H5Screate(H5S_SCALAR), name), H5Sclose);
+    Hdf5Id attribute(
         check(H5Acreate2(owner, name, vlen_string_.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
         H5Aclose);
     check(H5Awrite(attribute.get(), vlen_string_.get(), &pointer), name);
@@ -106,8 +77,8 @@ class SnapshotFileWriter {
     pointers.reserve(values.size());
     for (const std::string& value : values) pointers.push_back(value.c_str());
     const hsize_t size = values.size();
-    H5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
-    H5Id attribute(
+    Hdf5Id space(check(H5Screate_simple(1, &size, nullptr), name), H5Sclose);
+    Hdf5Id attribute(
         check(H5Acreate2(file_.get(), name, vlen_string_.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), name),
         H5Aclose);
     if (!values.empty()) check(H5Awrite(attribute.get(), vlen_string_.get(), pointers.data()), name);
@@ -127,12 +98,12 @@ class SnapshotFileWriter {
   }
   [[noreturn]] void fail(std::string_view what) const {
     throw std::runtime_error(fmt::format("cannot write snapshot {}: HDF5 call for '{}' failed: {}",
-                                         reported_.string(), what, innermost_hdf5_error()));
+                                         reported_.string(), what, hdf5_error_reason()));
   }
 
   std::filesystem::path reported_;
-  H5Id file_;
-  H5Id vlen_string_;
+  Hdf5Id file_;
+  Hdf5Id vlen_string_;
 };
 
 void require_arrays(const SnapshotFrame& frame) {

@@ -56,7 +56,7 @@ Checkpoint sample(std::int64_t step) {
 TEST(Checkpoint, RoundTripIsExact) {
   const fs::path dir = scratch("roundtrip");
   const Checkpoint c = sample(42);
-  const fs::path file = write_checkpoint(dir, c);
+  const fs::path file = write_checkpoint(dir, c, c.state, c.bonds);
   EXPECT_EQ(file.filename(), "checkpoint_000000000042.h5");
   const Checkpoint r = read_checkpoint(file);
   EXPECT_EQ(r.resolved_scenario_toml, c.resolved_scenario_toml);
@@ -80,7 +80,10 @@ TEST(Checkpoint, RoundTripIsExact) {
 
 TEST(Checkpoint, KeepsTheNewestTwoAndIgnoresTemporaryFiles) {
   const fs::path dir = scratch("prune");
-  for (std::int64_t step : {5, 100, 20}) write_checkpoint(dir, sample(step));
+  for (std::int64_t step : {5, 100, 20}) {
+    const Checkpoint c = sample(step);
+    write_checkpoint(dir, c, c.state, c.bonds);
+  }
   std::ofstream(dir / ".checkpoint_000000000200.h5.tmp.1") << "half written";
   const auto files = list_checkpoints(dir);
   ASSERT_EQ(files.size(), 2u);
