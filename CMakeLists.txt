@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HVISIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HVISIM_NATIVE "Compile for this machine's CPU (-march=native: AVX2/AVX-512 for the force loops)" ON)
 option(HVISIM_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see docs/robustness.md)" OFF)
 
 # Fuzzing instruments every target (coverage feedback, ASan, UBSan); tests/fuzz links the fuzzer itself.
@@ -22,6 +23,21 @@ if(HVISIM_BUILD_FUZZERS)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# The force loops are written for the vectoriser; -march=native lets it use the
+# machine's widest vectors and gathers. Results stay bitwise identical across
+# thread counts on one machine; across machines with different vector units the
+# last bits may differ (docs/performance.md).
+if(HVISIM_NATIVE AND NOT HVISIM_BUILD_FUZZERS)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native HVISIM_HAS_MARCH_NATIVE)
+  if(HVISIM_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+
+# No errno from sqrt: lets the force loops vectorise (hvisim never reads errno after maths).
+add_compile_options(-fno-math-errno)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
@@ -44,6 +60,7 @@ add_subdirectory(src/dem)
 add_subdirectory(src/io)
 add_subdirectory(src/analysis)
 add_subdirectory(src/checkpoint)
+add_subdirectory(src/bench)
 add_subdirectory(src/app)
 
 if(HVISIM_BUILD_TESTS)

@@ -2,6 +2,8 @@
 // 0 success, 2 bad input, 3 the run failed.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,7 +33,17 @@ struct CheckOptions {
   bool json = false;
 };
 
+struct BenchCommandOptions {
+  std::string scene = "aluminium";  // or "lammps"
+  std::size_t particles = 0;        // 0: the reference size
+  std::int64_t steps = 1000;
+  int threads = 0;
+  bool json = false;
+  bool output = true;  // time the writing of one snapshot
+};
+
 int run_command(const RunOptions& options);
+int bench_command(const BenchCommandOptions& options);
 int check_command(const CheckOptions& options);
 
 }  // namespace hvisim

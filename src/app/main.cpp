@@ -49,6 +49,23 @@ int main(int argc, char** argv) {
       "--no-figures", [&](std::int64_t) { analyze.figures = false; }, "Skip the pictures");
   analyze_cmd->add_flag("-q,--quiet", analyze.quiet, "Print nothing but errors");
 
+  BenchCommandOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "Time the fixed impact scene: particle-steps per second, phases, bytes per particle");
+  bench_cmd
+      ->add_option("--scene", bench.scene,
+                   "aluminium (Al 6061-T6, SI) or lammps (the LAMMPS deck's LJ units)")
+      ->check(CLI::IsMember({"aluminium", "lammps"}));
+  bench_cmd->add_option("--particles", bench.particles, "About this many particles (default: 220948)")
+      ->check(CLI::Range(std::size_t{100}, std::size_t{4000000000}));
+  bench_cmd->add_option("--steps", bench.steps, "Time steps to time (default: 1000)")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("-j,--threads", bench.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
+  bench_cmd->add_flag(
+      "--no-output", [&](std::int64_t) { bench.output = false; }, "Do not time the writing of a snapshot");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -71,6 +88,7 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run_command(run);
   if (*check_cmd) return check_command(check);
+  if (*bench_cmd) return bench_command(bench);
   analyze.time_s = analyze_time_s;
   if (*analyze_cmd) return analyze_command(analyze);
   return kExitBadInput;

@@ -76,6 +76,7 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     f.write("fixed", s.fixed.data(), n, 0, "1");
     f.write("broken_energy", s.broken_energy_J.data(), n, 0, "J");
     f.write("bond_partner", bonds.partner.data(), n, kMaxBondsPerParticle, "storage index");
+    f.write("bond_intact_mask", bonds.intact_mask.data(), n, 0, "bit s = slot s intact");
     f.close();
   }
   io::commit_temporary(temporary, final_path);
@@ -91,9 +92,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     if (!f.has_attribute("format") || f.string_attribute("format") != kFormatName)
       throw CheckpointError(fmt::format("{} is not an hvisim checkpoint", file.string()));
     const std::int64_t version = f.integer_attribute("format_version");
-    if (version != kCheckpointFormatVersion)
-      throw CheckpointError(fmt::format("{} has checkpoint format version {}; this hvisim reads version {}",
-                                        file.string(), version, kCheckpointFormatVersion));
+    if (version != kCheckpointFormatVersion && version != 1)
+      throw CheckpointError(
+          fmt::format("{} has checkpoint format version {}; this hvisim reads versions 1 to {}",
+                      file.string(), version, kCheckpointFormatVersion));
     Checkpoint c;
     c.step = f.integer_attribute("step");
     c.time_s = f.double_attribute("time_s");
@@ -124,8 +126,17 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
     s.broken_energy_J = f.read<double>("broken_energy", 0);
     c.bonds.partner = f.read<std::uint32_t>("bond_partner", kMaxBondsPerParticle);
     const std::size_t n = s.size();
+    if (version >= 2) {
+      c.bonds.intact_mask = f.read<std::uint16_t>("bond_intact_mask", 0);
+    } else {  // version 1 cleared the slot of a broken bond: every listed partner is intact
+      c.bonds.intact_mask.assign(n, 0);
+      for (std::size_t i = 0; i < n && c.bonds.partner.size() == n * kMaxBondsPerParticle; ++i)
+        for (int b = 0; b < kMaxBondsPerParticle; ++b)
+          if (c.bonds.of(i)[b] != kNoBond) c.bonds.intact_mask[i] |= static_cast<std::uint16_t>(1u << b);
+    }
     if (s.x_m.size() != n || s.vx_m_per_s.size() != n || s.body.size() != n ||
-        s.broken_energy_J.size() != n || c.bonds.partner.size() != n * kMaxBondsPerParticle)
+        s.broken_energy_J.size() != n || c.bonds.partner.size() != n * kMaxBondsPerParticle ||
+        c.bonds.intact_mask.size() != n)
       throw CheckpointError(fmt::format("{}: datasets disagree on the particle count", file.string()));
     return c;
   } catch (const CheckpointError&) {

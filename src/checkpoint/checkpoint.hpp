@@ -17,7 +17,7 @@
 
 namespace hvisim {
 
-inline constexpr std::int64_t kCheckpointFormatVersion = 1;
+inline constexpr std::int64_t kCheckpointFormatVersion = 2;
 
 // Running figures of a run that summary.json reports and a resumed run must continue.
 struct RunStatistics {

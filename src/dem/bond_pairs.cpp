@@ -5,12 +5,11 @@ namespace hvisim {
 
 void intact_bond_pairs(const BondSlots& bonds, std::vector<std::uint32_t>& pairs) {
   pairs.clear();
-  const std::size_t particles = bonds.partner.size() / kMaxBondsPerParticle;
-  for (std::size_t i = 0; i < particles; ++i) {
+  for (std::size_t i = 0; i < bonds.particles(); ++i) {
     const std::uint32_t* slots = bonds.of(i);
     for (int s = 0; s < kMaxBondsPerParticle; ++s) {
       const std::uint32_t j = slots[s];
-      if (j != kNoBond && j > i) {
+      if (bonds.intact(i, s) && j > i) {
         pairs.push_back(static_cast<std::uint32_t>(i));
         pairs.push_back(j);
       }

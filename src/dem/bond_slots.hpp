@@ -1,11 +1,20 @@
-// Bonds stored per particle: each particle owns kMaxBondsPerParticle slots that
-// hold the storage index of a bonded partner, or kNoBond. A bond i-j appears in
-// both particles' slots, so each particle computes its own bond forces without
-// writing to its partner (no atomics, any thread count gives the same bits).
-// Slots are ordered by the partner's id. A slot is cleared when its bond breaks;
-// bonds are never created after t = 0.
+// Bonds stored per particle: each particle owns kMaxBondsPerParticle slots. A slot
+// holds the storage index of an initial neighbour of the same body (its partner),
+// or kNoBond, and one bit of `intact_mask` says whether the bond still holds.
+//
+// A bond i-j appears in both particles' slots, so each particle computes its own
+// bond forces without writing to its partner (no atomics, any thread count gives
+// the same bits). Slots are ordered by the partner's id.
+//
+// A broken bond keeps its partner in the slot for good: the force pass evaluates
+// the pair's repulsion from the slot (a slot partner, bonded or not, is a
+// contact), and the neighbour list leaves slot partners out. The slots are set
+// at t = 0 and never change after; only intact_mask loses bits. So the intact
+// solid needs almost no neighbour list, and which pairs are summed where does not
+// depend on when the list was rebuilt (a resumed run stays bit for bit the same).
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,19 +23,28 @@ namespace hvisim {
 
 inline constexpr int kMaxBondsPerParticle = 12;  // nearest neighbours in FCC and HCP
 inline constexpr std::uint32_t kNoBond = 0xffffffffu;
+inline constexpr std::uint16_t kAllSlotsIntact = (1u << kMaxBondsPerParticle) - 1;
 
 struct BondSlots {
-  std::vector<std::uint32_t> partner;  // size = particles * kMaxBondsPerParticle
+  std::vector<std::uint32_t> partner;      // size = particles * kMaxBondsPerParticle
+  std::vector<std::uint16_t> intact_mask;  // size = particles; bit s: slot s holds an intact bond
 
-  void resize(std::size_t particles) { partner.assign(particles * kMaxBondsPerParticle, kNoBond); }
+  std::size_t particles() const { return intact_mask.size(); }
+
+  void resize(std::size_t particles) {
+    partner.assign(particles * kMaxBondsPerParticle, kNoBond);
+    intact_mask.assign(particles, 0);
+  }
   std::uint32_t* of(std::size_t i) { return partner.data() + i * kMaxBondsPerParticle; }
   const std::uint32_t* of(std::size_t i) const { return partner.data() + i * kMaxBondsPerParticle; }
 
-  int intact_count(std::size_t i) const {
-    int n = 0;
-    for (int s = 0; s < kMaxBondsPerParticle; ++s) n += of(i)[s] != kNoBond;
-    return n;
+  // Makes slot s of particle i an intact bond with partner j (one side only).
+  void bond(std::size_t i, int s, std::uint32_t j) {
+    of(i)[s] = j;
+    intact_mask[i] = static_cast<std::uint16_t>(intact_mask[i] | (1u << s));
   }
+  bool intact(std::size_t i, int s) const { return (intact_mask[i] >> s) & 1u; }
+  int intact_count(std::size_t i) const { return std::popcount(intact_mask[i]); }
 };
 
 }  // namespace hvisim

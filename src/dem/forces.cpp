@@ -1,95 +1,277 @@
 #include "dem/forces.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace hvisim {
+namespace {
 
-std::uint64_t compute_forces(ParticleState& s, BondSlots& bonds, const NeighborList& neighbors,
-                             const InteractionTable& table, double half_dt_s, PotentialEnergies* energies) {
-  const std::size_t n = s.size();
-  const double r0 = table.r0_m;
-  const double r0_sq = r0 * r0;
-  const double sigma_sq = table.sigma_m * table.sigma_m;
-  if (energies) {
-    energies->pair_J.resize(n);
-    energies->bond_J.resize(n);
-    energies->min_pair_distance_m.resize(n);
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Constants of one particle's slot loop (bonded partners share its material).
+struct SlotConstants {
+  double r0, r0_sq, fail_sq, k, eps, sigma_sq;
+};
+
+struct SlotSums {
+  double fx = 0, fy = 0, fz = 0, pair_J = 0, bond_J = 0, min_r2 = kInfinity;
+  unsigned breaking = 0;  // bit s: the bond in slot s breaks now
+};
+
+// The 12 slots of particle i, in two loops. The first has no branches and no
+// reductions, so the compiler vectorises it: gathers of the partners'
+// positions, masks instead of jumps (it declines if the slot flags come from a
+// shift by the loop index, hence kSlotBit). The second sums the slots in slot
+// order. Per slot:
+//   r < r0:                 LJ repulsion (bonded or broken)
+//   r >= r0, bond intact:   Hooke tension -k (r - r0), unless r > r_fail: it breaks now
+//   otherwise (broken, or an empty slot): nothing
+template <bool kMeasure>
+inline SlotSums slot_forces(const double* x, const double* y, const double* z, std::size_t i,
+                            const std::uint32_t* partner, unsigned intact, const SlotConstants& c) {
+  constexpr int kSlots = kMaxBondsPerParticle;
+  static constexpr std::uint32_t kSlotBit[kSlots] = {1u,  2u,   4u,   8u,   16u,   32u,
+                                                     64u, 128u, 256u, 512u, 1024u, 2048u};
+  const double xi = x[i], yi = y[i], zi = z[i];
+  double dxs[kSlots], dys[kSlots], dzs[kSlots];
+  double f_over_r[kSlots], pair_J[kSlots], bond_J[kSlots], r2s[kSlots];
+  double breaks_now[kSlots];
+  for (int s = 0; s < kSlots; ++s) {
+    const std::uint32_t p = partner[s];
+    const bool present = p != kNoBond;
+    // Signed 32-bit indices are what vector gathers take. An empty slot reads
+    // particle 0 (kNoBond + 1 wraps to 0) and is moved out of reach. Arithmetic,
+    // not a select: the compiler would turn a select into a branch around the loads.
+    const auto j = static_cast<std::int32_t>(p + static_cast<std::uint32_t>(!present));
+    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+    dxs[s] = dx;
+    dys[s] = dy;
+    dzs[s] = dz;
+    const double r2 = dx * dx + dy * dy + dz * dz + (present ? 0.0 : 4.0 * c.r0_sq);
+    const bool compressed = r2 < c.r0_sq;
+    const bool is_bonded = (intact & kSlotBit[s]) != 0;
+    const bool breaks = is_bonded & (r2 > c.fail_sq);
+    const bool pulls = is_bonded & !compressed & !breaks;
+    // LJ branch (interactions.hpp: lj_repulsion), inlined for the vectoriser.
+    const double inv_r2 = 1.0 / r2;
+    const double s2 = c.sigma_sq * inv_r2;
+    const double s6 = s2 * s2 * s2;
+    const double f_lj = 24.0 * c.eps * s6 * (2.0 * s6 - 1.0) * inv_r2;
+    // Hooke branch (interactions.hpp: hooke_tension).
+    const double r = std::sqrt(r2);
+    const double stretch = r - c.r0;
+    const double f_bond = c.k * (c.r0 * r * inv_r2 - 1.0);             // -k (r - r0) / r, with 1/r = r / r^2
+    f_over_r[s] = (compressed ? f_lj : 0.0) + (pulls ? f_bond : 0.0);  // at most one of the two
+    breaks_now[s] = breaks ? 1.0 : 0.0;
+    if constexpr (kMeasure) {
+      pair_J[s] = compressed ? 0.5 * (4.0 * c.eps * s6 * (s6 - 1.0) + c.eps) : 0.0;
+      bond_J[s] = pulls ? 0.25 * c.k * stretch * stretch : 0.0;
+      r2s[s] = compressed ? r2 : kInfinity;
+    }
   }
+  SlotSums sum;
+  for (int s = 0; s < kSlots; ++s) {
+    sum.fx += f_over_r[s] * dxs[s];
+    sum.fy += f_over_r[s] * dys[s];
+    sum.fz += f_over_r[s] * dzs[s];
+    sum.breaking |= static_cast<unsigned>(breaks_now[s] != 0.0) << s;
+    if constexpr (kMeasure) {
+      sum.pair_J += pair_J[s];
+      sum.bond_J += bond_J[s];
+      sum.min_r2 = std::min(sum.min_r2, r2s[s]);
+    }
+  }
+  return sum;
+}
+
+template <bool kMeasure>
+ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList& contacts,
+                          const InteractionTable& table, double half_dt_s, PotentialEnergies* energies) {
+  const std::size_t n = s.size();
+  const std::size_t chunks = (n + kForceChunk - 1) / kForceChunk;
+  const double r0 = table.r0_m, r0_sq = r0 * r0, sigma_sq = table.sigma_m * table.sigma_m;
+  if constexpr (kMeasure) {
+    energies->pair_J.assign(chunks, 0.0);
+    energies->bond_J.assign(chunks, 0.0);
+    energies->min_pair_distance_m.assign(chunks, kInfinity);
+    energies->closest_particle.assign(chunks, 0);
+  }
+  const double* x = s.x_m.data();
+  const double* y = s.y_m.data();
+  const double* z = s.z_m.data();
   std::uint64_t cleared = 0;
+  double slot_s = 0, contact_s = 0, finish_s = 0;
 
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : cleared)
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : cleared, slot_s, contact_s, finish_s)
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+    const std::size_t begin = chunk * kForceChunk, end = std::min(n, begin + kForceChunk);
+    double fx[kForceChunk], fy[kForceChunk], fz[kForceChunk];
+    std::uint16_t breaking[kForceChunk];
+    double pair_J = 0, bond_J = 0, min_r2 = kInfinity;
+    std::uint32_t closest = static_cast<std::uint32_t>(begin);
+    const Clock::time_point t0 = Clock::now();
+
+    // 1. Bond-slot partners.
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto mi = static_cast<std::size_t>(s.material[i]);
+      const SlotConstants c{r0,
+                            r0_sq,
+                            table.failure_length_m[mi] * table.failure_length_m[mi],
+                            table.stiffness_N_per_m[mi],
+                            table.epsilon(s.material[i], s.material[i]),
+                            sigma_sq};
+      const SlotSums sum = slot_forces<kMeasure>(x, y, z, i, bonds.of(i), bonds.intact_mask[i], c);
+      const std::size_t l = i - begin;
+      fx[l] = sum.fx;
+      fy[l] = sum.fy;
+      fz[l] = sum.fz;
+      breaking[l] = static_cast<std::uint16_t>(sum.breaking);
+      if constexpr (kMeasure) {
+        pair_J += sum.pair_J;
+        bond_J += sum.bond_J;
+        if (sum.min_r2 < min_r2) {
+          min_r2 = sum.min_r2;
+          closest = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+    const Clock::time_point t1 = Clock::now();
+
+    // 2. Other contacts: LJ repulsion for list pairs closer than r0.
+    for (std::size_t i = begin; i < end; ++i) {
+      const double xi = x[i], yi = y[i], zi = z[i];
+      const int mi = s.material[i];
+      const std::size_t l = i - begin;
+      double cx = 0, cy = 0, cz = 0, cpair_J = 0, cmin_r2 = kInfinity;
+      for (std::uint32_t k = contacts.offset[i]; k < contacts.offset[i + 1]; ++k) {
+        const std::uint32_t j = contacts.index[k];
+        const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= r0_sq) continue;
+        const ForceAndEnergy fe = lj_repulsion(r2, table.epsilon(mi, s.material[j]), sigma_sq);
+        cx += fe.force_over_r * dx;
+        cy += fe.force_over_r * dy;
+        cz += fe.force_over_r * dz;
+        if constexpr (kMeasure) {
+          cpair_J += 0.5 * fe.energy_J;
+          cmin_r2 = std::min(cmin_r2, r2);
+        }
+      }
+      fx[l] += cx;
+      fy[l] += cy;
+      fz[l] += cz;
+      if constexpr (kMeasure) {
+        pair_J += cpair_J;
+        if (cmin_r2 < min_r2) {
+          min_r2 = cmin_r2;
+          closest = static_cast<std::uint32_t>(i);
+        }
+      }
+    }
+    const Clock::time_point t2 = Clock::now();
+
+    // 3. Bond failures (rare), forces out, closing half kick.
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t l = i - begin;
+      const auto mi = static_cast<std::size_t>(s.material[i]);
+      const double m = table.mass_kg[mi];
+      if (breaking[l]) {
+        const double xi = x[i], yi = y[i], zi = z[i], k_bond = table.stiffness_N_per_m[mi];
+        double bfx = 0, bfy = 0, bfz = 0, broken_J = 0;
+        std::uint32_t* slot = bonds.of(i);
+        for (int b = 0; b < kMaxBondsPerParticle; ++b) {
+          if (!((breaking[l] >> b) & 1u)) continue;
+          const std::uint32_t j = slot[b];
+          const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+          const ForceAndEnergy fe = hooke_tension(std::sqrt(dx * dx + dy * dy + dz * dz), r0, k_bond);
+          broken_J += 0.5 * fe.energy_J;
+          bfx += fe.force_over_r * dx;
+          bfy += fe.force_over_r * dy;
+          bfz += fe.force_over_r * dz;
+          ++cleared;
+        }
+        bonds.intact_mask[i] = static_cast<std::uint16_t>(bonds.intact_mask[i] & ~breaking[l]);
+        double kick_J = 0;  // dK_i of the header: what the broken force would have added
+        if (!s.fixed[i] && half_dt_s > 0) {
+          const double h = half_dt_s / m;
+          const double ux = s.vx_m_per_s[i] + h * fx[l], uy = s.vy_m_per_s[i] + h * fy[l],
+                       uz = s.vz_m_per_s[i] + h * fz[l];
+          const double wx = ux + h * bfx, wy = uy + h * bfy, wz = uz + h * bfz;
+          kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
+        }
+        s.broken_energy_J[i] += broken_J + kick_J;
+      }
+      s.fx_N[i] = fx[l];
+      s.fy_N[i] = fy[l];
+      s.fz_N[i] = fz[l];
+      if (half_dt_s > 0 && !s.fixed[i]) {
+        const double h = half_dt_s / m;
+        s.vx_m_per_s[i] += h * fx[l];
+        s.vy_m_per_s[i] += h * fy[l];
+        s.vz_m_per_s[i] += h * fz[l];
+      }
+    }
+    const Clock::time_point t3 = Clock::now();
+    slot_s += seconds_between(t0, t1);
+    contact_s += seconds_between(t1, t2);
+    finish_s += seconds_between(t2, t3);
+    if constexpr (kMeasure) {
+      energies->pair_J[chunk] = pair_J;
+      energies->bond_J[chunk] = bond_J;
+      energies->min_pair_distance_m[chunk] = std::sqrt(min_r2);
+      energies->closest_particle[chunk] = closest;
+    }
+  }
+  return {cleared, slot_s, contact_s, finish_s};
+}
+
+}  // namespace
+
+ForcePassStats compute_forces(ParticleState& s, BondSlots& bonds, const NeighborList& contacts,
+                              const InteractionTable& table, double half_dt_s, PotentialEnergies* energies) {
+  return energies ? force_pass<true>(s, bonds, contacts, table, half_dt_s, energies)
+                  : force_pass<false>(s, bonds, contacts, table, half_dt_s, nullptr);
+}
+
+void compute_forces_reference(const ParticleState& s, const BondSlots& bonds, const NeighborList& all_pairs,
+                              const InteractionTable& table, std::vector<double>& fx_N,
+                              std::vector<double>& fy_N, std::vector<double>& fz_N) {
+  const std::size_t n = s.size();
+  const double r0 = table.r0_m, r0_sq = r0 * r0, sigma_sq = table.sigma_m * table.sigma_m;
+  fx_N.assign(n, 0.0);
+  fy_N.assign(n, 0.0);
+  fz_N.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const double xi = s.x_m[i], yi = s.y_m[i], zi = s.z_m[i];
     const int mi = s.material[i];
-    double fx = 0, fy = 0, fz = 0, pair_J = 0, bond_J = 0;
-    double min_r2 = std::numeric_limits<double>::infinity();
-
-    // Repulsion: every pair closer than r0, bonded or not.
-    for (std::uint64_t k = neighbors.offset[i]; k < neighbors.offset[i + 1]; ++k) {
-      const std::uint32_t j = neighbors.index[k];
-      const double dx = xi - s.x_m[j], dy = yi - s.y_m[j], dz = zi - s.z_m[j];
+    for (std::uint32_t k = all_pairs.offset[i]; k < all_pairs.offset[i + 1]; ++k) {
+      const std::uint32_t j = all_pairs.index[k];
+      const double dx = s.x_m[i] - s.x_m[j], dy = s.y_m[i] - s.y_m[j], dz = s.z_m[i] - s.z_m[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= r0_sq) continue;
       const ForceAndEnergy fe = lj_repulsion(r2, table.epsilon(mi, s.material[j]), sigma_sq);
-      fx += fe.force_over_r * dx;
-      fy += fe.force_over_r * dy;
-      fz += fe.force_over_r * dz;
-      pair_J += 0.5 * fe.energy_J;
-      min_r2 = std::min(min_r2, r2);
+      fx_N[i] += fe.force_over_r * dx;
+      fy_N[i] += fe.force_over_r * dy;
+      fz_N[i] += fe.force_over_r * dz;
     }
-
-    // Cohesion: bonds in tension. Bonds join particles of one body, so of one material.
-    const double k_bond = table.stiffness_N_per_m[static_cast<std::size_t>(mi)];
-    const double r_fail = table.failure_length_m[static_cast<std::size_t>(mi)];
-    std::uint32_t* slot = bonds.of(i);
-    double broken_fx = 0, broken_fy = 0, broken_fz = 0, broken_J = 0;
-    bool broke = false;
     for (int b = 0; b < kMaxBondsPerParticle; ++b) {
-      const std::uint32_t j = slot[b];
-      if (j == kNoBond) continue;
-      const double dx = xi - s.x_m[j], dy = yi - s.y_m[j], dz = zi - s.z_m[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < r0_sq) continue;  // compression: the LJ branch above acts
-      const double r = std::sqrt(r2);
-      const ForceAndEnergy fe = hooke_tension(r, r0, k_bond);
-      if (r > r_fail) {
-        slot[b] = kNoBond;
-        broke = true;
-        broken_J += 0.5 * fe.energy_J;
-        broken_fx += fe.force_over_r * dx;
-        broken_fy += fe.force_over_r * dy;
-        broken_fz += fe.force_over_r * dz;
-        ++cleared;
-        continue;
-      }
-      fx += fe.force_over_r * dx;
-      fy += fe.force_over_r * dy;
-      fz += fe.force_over_r * dz;
-      bond_J += 0.5 * fe.energy_J;
-    }
-    if (broke) {
-      double kick_J = 0;  // dK_i of the header: what the broken force would have added
-      if (!s.fixed[i] && half_dt_s > 0) {
-        const double m = table.mass_kg[static_cast<std::size_t>(mi)], c = half_dt_s / m;
-        const double ux = s.vx_m_per_s[i] + c * fx, uy = s.vy_m_per_s[i] + c * fy,
-                     uz = s.vz_m_per_s[i] + c * fz;
-        const double wx = ux + c * broken_fx, wy = uy + c * broken_fy, wz = uz + c * broken_fz;
-        kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
-      }
-      s.broken_energy_J[i] += broken_J + kick_J;
-    }
-
-    s.fx_N[i] = fx;
-    s.fy_N[i] = fy;
-    s.fz_N[i] = fz;
-    if (energies) {
-      energies->pair_J[i] = pair_J;
-      energies->bond_J[i] = bond_J;
-      energies->min_pair_distance_m[i] = std::sqrt(min_r2);
+      if (!bonds.intact(i, b)) continue;
+      const std::uint32_t j = bonds.of(i)[b];
+      const double dx = s.x_m[i] - s.x_m[j], dy = s.y_m[i] - s.y_m[j], dz = s.z_m[i] - s.z_m[j];
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (r < r0) continue;
+      const ForceAndEnergy fe = hooke_tension(r, r0, table.stiffness_N_per_m[static_cast<std::size_t>(mi)]);
+      fx_N[i] += fe.force_over_r * dx;
+      fy_N[i] += fe.force_over_r * dy;
+      fz_N[i] += fe.force_over_r * dz;
     }
   }
-  return cleared;
 }
 
 }  // namespace hvisim

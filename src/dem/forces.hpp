@@ -1,7 +1,11 @@
-// The force pass: LJ repulsion over the neighbour list, Hooke tension over the
-// bonds, bond failure. Each particle sums its own forces in a fixed order
-// (neighbours by index, then bonds by slot), so the result does not depend on
-// the thread count.
+// The force pass: for each particle, its bond-slot partners (Hooke tension while
+// the bond holds, LJ repulsion when closer than r0, bond failure), then its other
+// contacts from the neighbour list (LJ repulsion), then the closing half kick.
+// Each particle sums its own forces in a fixed order (slots in slot order, then
+// contacts by index), so the result does not depend on the thread count.
+//
+// The particles are processed in chunks of kForceChunk; per-chunk energy sums
+// keep the audit deterministic without a per-particle energy array.
 #pragma once
 
 #include "dem/bond_slots.hpp"
@@ -9,23 +13,42 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/particle_state.hpp"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace hvisim {
 
-// Per-particle potential energies of the last force pass that asked for them
-// (each pair's energy is split half-half between its two particles).
+inline constexpr std::size_t kForceChunk = 256;
+
+// Potential energies of the last force pass that asked for them, per chunk of
+// kForceChunk particles (each pair's energy is split half-half between its two
+// particles), and each chunk's closest repulsive pair.
 struct PotentialEnergies {
   std::vector<double> pair_J;
   std::vector<double> bond_J;
-  std::vector<double> min_pair_distance_m;  // closest neighbour of each particle, for the time-step check
+  std::vector<double> min_pair_distance_m;      // infinity where no pair is closer than r0
+  std::vector<std::uint32_t> closest_particle;  // the particle that has that pair
+
+  std::size_t chunks() const { return pair_J.size(); }
 };
 
-// Computes forces at the current positions into state.f*. A bond whose length
-// exceeds its failure length is cleared from the slot of the particle being
-// evaluated (its partner clears its own slot in the same pass: both see the
-// same distance, bit for bit).
+// What a force pass did, and where its threads spent their time (seconds summed
+// over threads; the caller scales them to its wall time).
+struct ForcePassStats {
+  std::uint64_t cleared_slots = 0;
+  double slot_thread_s = 0;     // bond-slot partners: bonds and their repulsion
+  double contact_thread_s = 0;  // neighbour-list contacts
+  double finish_thread_s = 0;   // bond failures, writing forces, the closing half kick
+};
+
+// Computes forces at the current positions into state.f*, then, if half_dt_s > 0,
+// the closing half kick v += half_dt f / m of velocity Verlet (fused here so that
+// f and v are touched once per step).
+//
+// A bond whose length exceeds its failure length is cleared from the slot of the
+// particle being evaluated (its partner clears its own slot in the same pass:
+// both see the same distance, bit for bit).
 //
 // Energy of a broken bond [ours]: the bond breaks at some instant within the
 // step, and removing its force k (r - r0) for the whole second half kick would
@@ -37,9 +60,18 @@ struct PotentialEnergies {
 // with f_i the force without the broken bonds and F_b theirs. The audited total
 // then equals the velocity-Verlet energy with the bond kept for this step: the
 // break costs no O(dt) drift. Pass half_dt_s = 0 when no half kick follows.
-// Returns the number of slots cleared. If `energies` is not null, per-particle
-// energies are written there.
-std::uint64_t compute_forces(ParticleState& state, BondSlots& bonds, const NeighborList& neighbors,
-                             const InteractionTable& table, double half_dt_s, PotentialEnergies* energies);
+//
+// `contacts` must leave out bond-slot partners (NeighborListBuilder::build with
+// the slots). If `energies` is not null, the chunk energies are written there.
+ForcePassStats compute_forces(ParticleState& state, BondSlots& bonds, const NeighborList& contacts,
+                              const InteractionTable& table, double half_dt_s, PotentialEnergies* energies);
+
+// The unoptimised reference: repulsion over a full neighbour list that includes
+// bonded pairs (built without slots), then tension over the intact bonds; no
+// kick, no failure. Tests compare the optimised pass against it.
+void compute_forces_reference(const ParticleState& state, const BondSlots& bonds,
+                              const NeighborList& all_pairs, const InteractionTable& table,
+                              std::vector<double>& fx_N, std::vector<double>& fy_N,
+                              std::vector<double>& fz_N);
 
 }  // namespace hvisim

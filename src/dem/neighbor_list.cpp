@@ -1,109 +1,173 @@
 #include "dem/neighbor_list.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace hvisim {
 namespace {
 
-std::uint32_t hash_cell(std::int64_t cx, std::int64_t cy, std::int64_t cz, std::uint32_t mask) {
-  // Large odd multipliers spread neighbouring cells over the table.
-  const auto h = static_cast<std::uint64_t>(cx) * 0x9E3779B185EBCA87ull ^
-                 static_cast<std::uint64_t>(cy) * 0xC2B2AE3D27D4EB4Full ^
-                 static_cast<std::uint64_t>(cz) * 0x165667B19E3779F9ull;
-  return static_cast<std::uint32_t>((h ^ (h >> 29)) & mask);
+bool is_slot_partner(const BondSlots* slots, std::size_t i, std::uint32_t j) {
+  if (!slots) return false;
+  const std::uint32_t* p = slots->of(i);
+  for (int b = 0; b < kMaxBondsPerParticle; ++b)
+    if (p[b] == j) return true;
+  return false;
 }
 
 }  // namespace
 
-void NeighborListBuilder::build(const ParticleState& s, double radius_m, NeighborList& list) {
+void NeighborListBuilder::prepare_grid(const ParticleState& s, double radius_m) {
   const std::size_t n = s.size();
-  if (n >= 0xffffffffull) throw std::length_error("too many particles for 32-bit neighbour indices");
+  // The force loop gathers with signed 32-bit indices (forces.cpp).
+  if (n >= 0x7fffffffull) throw std::length_error("more than 2^31 - 1 particles in one process");
+  cell_m_ = radius_m;
+  inv_cell_ = 1.0 / radius_m;
+
+  std::uint64_t buckets = 1;
+  bucket_shift_ = 64;
+  while (buckets < n) {
+    buckets <<= 1;
+    --bucket_shift_;
+  }
+  if (bucket_shift_ == 64) {  // a single bucket: shifting a 64-bit value by 64 is undefined
+    buckets = 2;
+    bucket_shift_ = 63;
+  }
+
+  cell_key_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    cell_key_[i] = pack(cell_of(s.x_m[i]), cell_of(s.y_m[i]), cell_of(s.z_m[i]));
+
+  // Counting sort by bucket, stable (by index within a bucket): count into the
+  // bucket ends, then place from the back.
+  bucket_start_.assign(buckets + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++bucket_start_[bucket(cell_key_[i]) + 1];
+  for (std::uint64_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
+  sorted_.resize(n);
+  for (std::size_t i = n; i-- > 0;) {
+    const std::uint32_t b = bucket(cell_key_[i]);
+    // bucket_start_[b + 1] serves as the moving end of bucket b and ends at the start of b + 1.
+    sorted_[--bucket_start_[b + 1]] = static_cast<std::uint32_t>(i);
+  }
+  // Each end moved down to its bucket's start; shift back so that [start[b], start[b+1]) is bucket b.
+  for (std::uint64_t b = 0; b < buckets; ++b) bucket_start_[b] = bucket_start_[b + 1];
+  bucket_start_[buckets] = static_cast<std::uint32_t>(n);
+}
+
+void NeighborListBuilder::build(const ParticleState& s, double radius_m, NeighborList& list,
+                                const BondSlots* slot_partners) {
+  const std::size_t n = s.size();
+  prepare_grid(s, radius_m);
   list.radius_m = radius_m;
   ++list.builds;
-  ref_x_ = s.x_m;
-  ref_y_ = s.y_m;
-  ref_z_ = s.z_m;
 
-  std::uint32_t table = 1;
-  while (table < 2 * n) table <<= 1;
-  const std::uint32_t mask = table - 1;
-  const double inv_cell = 1.0 / radius_m;
-
-  cell_x_.resize(n);
-  cell_y_.resize(n);
-  cell_z_.resize(n);
-  bucket_of_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_x_[i] = static_cast<std::int64_t>(std::floor(s.x_m[i] * inv_cell));
-    cell_y_[i] = static_cast<std::int64_t>(std::floor(s.y_m[i] * inv_cell));
-    cell_z_[i] = static_cast<std::int64_t>(std::floor(s.z_m[i] * inv_cell));
-    bucket_of_[i] = hash_cell(cell_x_[i], cell_y_[i], cell_z_[i], mask);
-  }
-
-  // Counting sort of particles by bucket (stable: by index within a bucket).
-  bucket_start_.assign(static_cast<std::size_t>(table) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++bucket_start_[bucket_of_[i] + 1];
-  for (std::uint32_t b = 0; b < table; ++b) bucket_start_[b + 1] += bucket_start_[b];
-  sorted_.resize(n);
-  fill_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) sorted_[fill_[bucket_of_[i]]++] = static_cast<std::uint32_t>(i);
-
-  const double r2max = radius_m * radius_m;
-  // Visits every particle j != i in the 27 cells around i that is closer than the radius.
-  auto for_each_neighbor = [&](std::size_t i, auto&& visit) {
-    const double xi = s.x_m[i], yi = s.y_m[i], zi = s.z_m[i];
-    for (std::int64_t dz = -1; dz <= 1; ++dz)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dx = -1; dx <= 1; ++dx) {
-          const std::int64_t cx = cell_x_[i] + dx, cy = cell_y_[i] + dy, cz = cell_z_[i] + dz;
-          const std::uint32_t b = hash_cell(cx, cy, cz, mask);
-          for (std::uint32_t k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
-            const std::uint32_t j = sorted_[k];
-            // Hash collisions put other cells in the bucket: keep only the cell asked for.
-            if (j == i || cell_x_[j] != cx || cell_y_[j] != cy || cell_z_[j] != cz) continue;
-            const double ddx = xi - s.x_m[j], ddy = yi - s.y_m[j], ddz = zi - s.z_m[j];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < r2max) visit(j);
-          }
-        }
-  };
-
-  counts_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t c = 0;
-    for_each_neighbor(i, [&](std::uint32_t) { ++c; });
-    counts_[i + 1] = c;
-  }
+  // One pass: each chunk of particles collects its lists into its own buffer,
+  // then the buffers are concatenated in chunk order.
+  const std::size_t chunks = (n + kBuildChunk - 1) / kBuildChunk;
+  if (chunk_lists_.size() < chunks) chunk_lists_.resize(chunks);
   list.offset.resize(n + 1);
   list.offset[0] = 0;
-  for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] = list.offset[i] + counts_[i + 1];
-  list.index.resize(list.offset[n]);
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* out = list.index.data() + list.offset[i];
-    std::size_t c = 0;
-    for_each_neighbor(i, [&](std::uint32_t j) { out[c++] = j; });
-    std::sort(out, out + c);
+#pragma omp parallel
+  {
+    Candidates near;  // of the last cell seen: particles in storage order share cells in runs
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+      std::vector<std::uint32_t>& out = chunk_lists_[chunk];
+      out.clear();
+      near.valid = false;
+      const std::size_t end = std::min(n, (chunk + 1) * kBuildChunk);
+      for (std::size_t i = chunk * kBuildChunk; i < end; ++i) {
+        const std::size_t first = out.size();
+        if (!near.valid || near.cell != cell_key_[i]) gather_candidates(s, i, near);
+        append_within(s, i, near, slot_partners, out);
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+        list.offset[i + 1] = static_cast<std::uint32_t>(out.size() - first);
+      }
+    }
   }
+  std::uint64_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    total += list.offset[i + 1];
+    if (total >= 0xffffffffull) throw std::length_error("neighbour list longer than 2^32 entries");
+    list.offset[i + 1] = static_cast<std::uint32_t>(total);
+  }
+  list.index.resize(total);
+#pragma omp parallel for schedule(static)
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    std::copy(chunk_lists_[chunk].begin(), chunk_lists_[chunk].end(),
+              list.index.begin() + list.offset[chunk * kBuildChunk]);
 }
 
-bool NeighborListBuilder::needs_rebuild(const ParticleState& s, double skin_m) const {
-  const std::size_t n = s.size();
-  if (ref_x_.size() != n) return true;
-  const double limit2 = 0.25 * skin_m * skin_m;
-  bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = s.x_m[i] - ref_x_[i], dy = s.y_m[i] - ref_y_[i], dz = s.z_m[i] - ref_z_[i];
-    moved = moved || (dx * dx + dy * dy + dz * dz > limit2);
-  }
-  return moved;
+void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i, Candidates& near) const {
+  const std::int64_t cx = cell_x(i), cy = cell_y(i), cz = cell_z(i);
+  near.cell = cell_key_[i];
+  near.valid = true;
+  std::size_t c = 0;
+  for (std::int64_t dz = -1; dz <= 1; ++dz)
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::uint64_t key = pack(cx + dx, cy + dy, cz + dz);
+        const std::uint32_t b = bucket(key);
+        const std::uint32_t begin = bucket_start_[b], end = bucket_start_[b + 1];
+        if (near.index.size() < c + (end - begin)) near.resize(2 * (c + (end - begin)));
+        for (std::uint32_t k = begin; k < end; ++k) {  // branch-free append
+          const std::uint32_t j = sorted_[k];
+          near.index[c] = j;
+          near.x[c] = s.x_m[j];
+          near.y[c] = s.y_m[j];
+          near.z[c] = s.z_m[j];
+          // Hash collisions put other cells in the bucket: keep only the cell asked for.
+          c += static_cast<std::size_t>(cell_key_[j] == key);
+        }
+      }
+  near.count = c;
 }
 
-NeighborList brute_force_neighbor_list(const ParticleState& s, double radius_m) {
+void NeighborListBuilder::append_within(const ParticleState& s, std::size_t i, Candidates& near,
+                                        const BondSlots* slot_partners,
+                                        std::vector<std::uint32_t>& out) const {
+  const double xi = s.x_m[i], yi = s.y_m[i], zi = s.z_m[i];
+  const double r2max = cell_m_ * cell_m_;
+  // Distances first, in a loop the compiler vectorises, then a branch-free compaction.
+  const std::size_t count = near.count;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double dx = xi - near.x[k], dy = yi - near.y[k], dz = zi - near.z[k];
+    near.within[k] = (dx * dx + dy * dy + dz * dz < r2max) ? 1 : 0;
+  }
+  const std::size_t first = out.size();
+  out.resize(first + count);
+  std::size_t c = first;
+  const auto self = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t j = near.index[k];
+    out[c] = j;
+    c += static_cast<std::size_t>(near.within[k] & (j != self));
+  }
+  out.resize(c);
+  if (!slot_partners) return;
+  // Leave out the bond-slot partners (a branch-free test against the 12 slots).
+  const std::uint32_t* p = slot_partners->of(i);
+  std::size_t kept = first;
+  for (std::size_t k = first; k < c; ++k) {
+    const std::uint32_t j = out[k];
+    bool partner = false;
+    for (int b = 0; b < kMaxBondsPerParticle; ++b) partner |= p[b] == j;
+    out[kept] = j;
+    kept += static_cast<std::size_t>(!partner);
+  }
+  out.resize(kept);
+}
+
+std::size_t NeighborListBuilder::bytes() const {
+  std::size_t lists = chunk_lists_.capacity() * sizeof(std::vector<std::uint32_t>);
+  for (const auto& l : chunk_lists_) lists += l.capacity() * sizeof(std::uint32_t);
+  return lists + cell_key_.capacity() * sizeof(std::uint64_t) +
+         (bucket_start_.capacity() + sorted_.capacity()) * sizeof(std::uint32_t);
+}
+
+NeighborList brute_force_neighbor_list(const ParticleState& s, double radius_m,
+                                       const BondSlots* slot_partners) {
   const std::size_t n = s.size();
   NeighborList list;
   list.radius_m = radius_m;
@@ -111,11 +175,11 @@ NeighborList brute_force_neighbor_list(const ParticleState& s, double radius_m) 
   const double r2max = radius_m * radius_m;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i) continue;
+      if (j == i || is_slot_partner(slot_partners, i, static_cast<std::uint32_t>(j))) continue;
       const double dx = s.x_m[i] - s.x_m[j], dy = s.y_m[i] - s.y_m[j], dz = s.z_m[i] - s.z_m[j];
       if (dx * dx + dy * dy + dz * dz < r2max) list.index.push_back(static_cast<std::uint32_t>(j));
     }
-    list.offset[i + 1] = list.index.size();
+    list.offset[i + 1] = static_cast<std::uint32_t>(list.index.size());
   }
   return list;
 }

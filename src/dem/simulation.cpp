@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <numeric>
 
@@ -18,8 +19,8 @@ Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable ta
       skin_m_(skin_fraction * table_.r0_m) {
   table_.list_cutoff_m = table_.r0_m + skin_m_;
   for (double m : table_.mass_kg) inverse_mass_.push_back(1.0 / m);
-  builder_.build(state_, table_.list_cutoff_m, neighbors_);
-  broken_slots_ += compute_forces(state_, bonds_, neighbors_, table_, 0.0, &energies_);
+  rebuild_neighbors();
+  run_force_pass(0.0, true);
 }
 
 Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable table, double dt_s,
@@ -33,34 +34,36 @@ Simulation::Simulation(ParticleState state, BondSlots bonds, InteractionTable ta
 std::pair<std::size_t, double> Simulation::closest_pair() const {
   const auto& d = energies_.min_pair_distance_m;
   const auto it = std::min_element(d.begin(), d.end());
-  return it == d.end() ? std::pair<std::size_t, double>{0, 0.0}
-                       : std::pair<std::size_t, double>{static_cast<std::size_t>(it - d.begin()), *it};
+  if (it == d.end()) return {0, 0.0};
+  return {energies_.closest_particle[static_cast<std::size_t>(it - d.begin())], *it};
 }
 
 namespace {
 
-// v += (dt/2) f/m for particle i, with c = (dt/2)/m.
-inline void kick(ParticleState& s, std::size_t i, double c) {
-  s.vx_m_per_s[i] += c * s.fx_N[i];
-  s.vy_m_per_s[i] += c * s.fy_N[i];
-  s.vz_m_per_s[i] += c * s.fz_N[i];
-}
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace
 
-void Simulation::half_kick() {
-  const std::size_t n = state_.size();
-  const double half_dt = 0.5 * dt_s_;
-  ParticleState& s = state_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.fixed[i]) continue;
-    kick(s, i, half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])]);
-  }
+void Simulation::rebuild_neighbors() {
+  const Clock::time_point t = Clock::now();
+  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_);
+  displacement_bound_m_ = 0;
+  phase_times_.neighbor_build_s += seconds_since(t);
 }
 
-void Simulation::refresh_neighbors_if_needed() {
-  if (builder_.needs_rebuild(state_, skin_m_)) builder_.build(state_, table_.list_cutoff_m, neighbors_);
+void Simulation::run_force_pass(double half_dt_s, bool measure) {
+  const Clock::time_point t = Clock::now();
+  const ForcePassStats stats =
+      compute_forces(state_, bonds_, neighbors_, table_, half_dt_s, measure ? &energies_ : nullptr);
+  const double wall_s = seconds_since(t);
+  broken_slots_ += stats.cleared_slots;
+  // Share the pass's wall time out in proportion to the threads' time in each part.
+  const double thread_s = stats.slot_thread_s + stats.contact_thread_s + stats.finish_thread_s;
+  if (thread_s <= 0) return;
+  phase_times_.bond_forces_s += wall_s * stats.slot_thread_s / thread_s;
+  phase_times_.contact_forces_s += wall_s * stats.contact_thread_s / thread_s;
+  phase_times_.integration_s += wall_s * stats.finish_thread_s / thread_s;
 }
 
 void Simulation::step(bool measure) {
@@ -68,21 +71,51 @@ void Simulation::step(bool measure) {
   const double half_dt = 0.5 * dt_s_;
   const double dt = dt_s_;
   ParticleState& s = state_;
-#pragma omp parallel for schedule(static)
+  const Clock::time_point t = Clock::now();
+  // Opening half kick and drift; the fastest speed bounds how far any particle moved.
+  double max_v2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_v2)
   for (std::size_t i = 0; i < n; ++i) {
     if (s.fixed[i]) continue;
-    kick(s, i, half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])]);
-    s.x_m[i] += dt * s.vx_m_per_s[i];
-    s.y_m[i] += dt * s.vy_m_per_s[i];
-    s.z_m[i] += dt * s.vz_m_per_s[i];
+    const double c = half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])];
+    const double vx = s.vx_m_per_s[i] + c * s.fx_N[i];
+    const double vy = s.vy_m_per_s[i] + c * s.fy_N[i];
+    const double vz = s.vz_m_per_s[i] + c * s.fz_N[i];
+    s.vx_m_per_s[i] = vx;
+    s.vy_m_per_s[i] = vy;
+    s.vz_m_per_s[i] = vz;
+    s.x_m[i] += dt * vx;
+    s.y_m[i] += dt * vy;
+    s.z_m[i] += dt * vz;
+    max_v2 = std::max(max_v2, vx * vx + vy * vy + vz * vz);
   }
-  refresh_neighbors_if_needed();
-  broken_slots_ +=
-      compute_forces(state_, bonds_, neighbors_, table_, half_dt, measure ? &energies_ : nullptr);
-  half_kick();
+  // No particle has moved farther than the sum over steps of dt * max |v| since the
+  // last build: rebuild once that bound passes skin/2 (it needs no reference positions).
+  displacement_bound_m_ += dt * std::sqrt(max_v2);
+  const bool moved = displacement_bound_m_ > 0.5 * skin_m_;
+  phase_times_.integration_s += seconds_since(t);
+  if (moved) rebuild_neighbors();
+  run_force_pass(half_dt, measure);  // forces, bond failure, closing half kick
   ++steps_;
   time_s_ = static_cast<double>(steps_) * dt_s_;
   if (measure) measured_time_s_ = time_s_;
+}
+
+std::size_t Simulation::memory_bytes() const {
+  const ParticleState& s = state_;
+  std::size_t bytes = s.id.capacity() * sizeof(std::uint64_t);
+  for (const auto* v : {&s.x_m, &s.y_m, &s.z_m, &s.vx_m_per_s, &s.vy_m_per_s, &s.vz_m_per_s, &s.fx_N, &s.fy_N,
+                        &s.fz_N, &s.x0_m, &s.y0_m, &s.z0_m, &s.broken_energy_J})
+    bytes += v->capacity() * sizeof(double);
+  bytes += (s.body.capacity() + s.material.capacity()) * sizeof(std::int32_t) + s.fixed.capacity();
+  bytes += bonds_.partner.capacity() * sizeof(std::uint32_t) +
+           bonds_.intact_mask.capacity() * sizeof(std::uint16_t);
+  bytes += neighbors_.bytes() + builder_.bytes();
+  bytes +=
+      (energies_.pair_J.capacity() + energies_.bond_J.capacity() + energies_.min_pair_distance_m.capacity()) *
+          sizeof(double) +
+      energies_.closest_particle.capacity() * sizeof(std::uint32_t);
+  return bytes;
 }
 
 EnergyAudit Simulation::audit() const {
@@ -96,8 +129,9 @@ EnergyAudit Simulation::audit() const {
                       s.vz_m_per_s[i] * s.vz_m_per_s[i];
     return 0.5 * mass(i) * v2;
   });
-  a.pair_J = deterministic_sum(n, [&](std::size_t i) { return energies_.pair_J[i]; });
-  a.bond_J = deterministic_sum(n, [&](std::size_t i) { return energies_.bond_J[i]; });
+  // Chunk sums, added in chunk order: the same for any thread count.
+  a.pair_J = std::accumulate(energies_.pair_J.begin(), energies_.pair_J.end(), 0.0);
+  a.bond_J = std::accumulate(energies_.bond_J.begin(), energies_.bond_J.end(), 0.0);
   a.broken_J = deterministic_sum(n, [&](std::size_t i) { return s.broken_energy_J[i]; });
   a.total_J = a.kinetic_J + a.pair_J + a.bond_J + a.broken_J;
   a.px_kg_m_per_s = deterministic_sum(n, [&](std::size_t i) { return mass(i) * s.vx_m_per_s[i]; });

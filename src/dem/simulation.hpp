@@ -15,6 +15,14 @@
 
 namespace hvisim {
 
+// Wall-clock seconds spent in each phase of the step, since construction.
+struct PhaseTimes {
+  double integration_s = 0;     // kicks, drift, the displacement check
+  double neighbor_build_s = 0;  // neighbour list rebuilds
+  double bond_forces_s = 0;     // bond-slot partners: bonds, their failure and their repulsion
+  double contact_forces_s = 0;  // other repulsive contacts (neighbour list)
+};
+
 struct EnergyAudit {
   double time_s = 0;
   double kinetic_J = 0;
@@ -59,10 +67,15 @@ class Simulation {
   // The particle with the closest neighbour in the last measured step, and that distance.
   std::pair<std::size_t, double> closest_pair() const;
   std::size_t neighbor_builds() const { return neighbors_.builds; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
+
+  // Heap bytes held by the engine: particle state, bond slots, neighbour list and
+  // its builder, per-chunk energies.
+  std::size_t memory_bytes() const;
 
  private:
-  void half_kick();
-  void refresh_neighbors_if_needed();
+  void rebuild_neighbors();
+  void run_force_pass(double half_dt_s, bool measure);
 
   ParticleState state_;
   BondSlots bonds_;
@@ -70,9 +83,11 @@ class Simulation {
   NeighborList neighbors_;
   NeighborListBuilder builder_;
   PotentialEnergies energies_;
+  PhaseTimes phase_times_;
   std::vector<double> inverse_mass_;  // per material, 1/kg
   double dt_s_;
   double skin_m_;
+  double displacement_bound_m_ = 0;  // no particle moved farther since the last neighbour build
   double time_s_ = 0;
   double measured_time_s_ = 0;
   std::int64_t steps_ = 0;

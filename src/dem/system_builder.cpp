@@ -3,6 +3,7 @@
 #include "dem/neighbor_list.hpp"
 #include "geometry/bodies.hpp"
 #include "geometry/lattice.hpp"
+#include "geometry/spatial_order.hpp"
 #include "materials/materials.hpp"
 
 #include <algorithm>
@@ -12,29 +13,73 @@
 namespace hvisim {
 
 std::uint64_t bond_initial_neighbors(const ParticleState& state, double r0_m, BondSlots& bonds) {
-  NeighborList list;
-  NeighborListBuilder().build(state, (1.0 + kBondingTolerance) * r0_m, list);
+  NeighborListBuilder grid;
+  grid.prepare_grid(state, (1.0 + kBondingTolerance) * r0_m);
   bonds.resize(state.size());
+  const std::size_t n = state.size();
   std::uint64_t slots = 0;
-  for (std::size_t i = 0; i < state.size(); ++i) {
+  bool too_many = false;
+  std::size_t offender = 0;
+#pragma omp parallel for schedule(dynamic, 1024) reduction(+ : slots) reduction(|| : too_many)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t found[kMaxBondsPerParticle];
     int used = 0;
-    // The list is sorted by storage index, which at build time is id order.
-    for (std::uint64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::uint32_t j = list.index[k];
-      if (state.body[j] != state.body[i]) continue;
-      if (used == kMaxBondsPerParticle)
-        throw std::logic_error("particle " + std::to_string(state.id[i]) +
-                               " has more than 12 initial neighbours");
-      bonds.of(i)[used++] = j;
-    }
+    grid.for_each_within(state, i, [&](std::uint32_t j) {
+      if (state.body[j] != state.body[i]) return;
+      if (used == kMaxBondsPerParticle) {
+        too_many = true;
+#pragma omp critical(hvisim_bonding_offender)
+        offender = i;
+        return;
+      }
+      found[used++] = j;
+    });
+    for (int a = 1; a < used; ++a)  // insertion sort by id: at most 12 entries
+      for (int b = a; b > 0 && state.id[found[b]] < state.id[found[b - 1]]; --b)
+        std::swap(found[b], found[b - 1]);
+    for (int b = 0; b < used; ++b) bonds.bond(i, b, found[b]);
     slots += static_cast<std::uint64_t>(used);
   }
+  if (too_many)
+    throw std::logic_error("particle " + std::to_string(state.id[offender]) +
+                           " has more than 12 initial neighbours");
   return slots / 2;
+}
+
+PlacedParticles place_bodies(std::vector<BodyPoints> bodies,
+                             const std::vector<std::int32_t>& material_of_body, double r0_m,
+                             double list_radius_m) {
+  PlacedParticles out;
+  std::size_t total = 0;
+  for (const BodyPoints& b : bodies) total += b.positions_m.size();
+  ParticleState& s = out.state;
+  s.resize(total);
+  std::size_t i = 0;
+  for (std::size_t body = 0; body < bodies.size(); ++body) {
+    BodyPoints& b = bodies[body];
+    for (std::uint32_t p : morton_order(b.positions_m, list_radius_m)) {
+      s.id[i] = i;
+      s.x_m[i] = s.x0_m[i] = b.positions_m[p].x;
+      s.y_m[i] = s.y0_m[i] = b.positions_m[p].y;
+      s.z_m[i] = s.z0_m[i] = b.positions_m[p].z;
+      s.vx_m_per_s[i] = b.velocity_m_per_s.x;
+      s.vy_m_per_s[i] = b.velocity_m_per_s.y;
+      s.vz_m_per_s[i] = b.velocity_m_per_s.z;
+      s.body[i] = static_cast<std::int32_t>(body);
+      s.material[i] = material_of_body[body];
+      s.fixed[i] = b.fixed[p];
+      ++i;
+    }
+    std::vector<Vec3>().swap(b.positions_m);
+    std::vector<std::uint8_t>().swap(b.fixed);
+  }
+  out.bond_count = bond_initial_neighbors(s, r0_m, out.bonds);
+  return out;
 }
 
 BuiltSystem build_system(const Scenario& scenario) {
   BuiltSystem sys;
-  const std::vector<BodyPoints> bodies = lay_out_bodies(scenario);
+  std::vector<BodyPoints> bodies = lay_out_bodies(scenario);
 
   // Distinct materials, in order of first appearance.
   std::vector<std::string> names;
@@ -58,40 +103,27 @@ BuiltSystem build_system(const Scenario& scenario) {
     for (const ParticleModel& b : sys.materials) t.epsilon_J.push_back(std::sqrt(a.epsilon_J * b.epsilon_J));
   }
 
-  std::size_t total = 0;
-  for (const BodyPoints& b : bodies) total += b.positions_m.size();
-  ParticleState& s = sys.state;
-  s.resize(total);
-  std::size_t i = 0;
-  for (std::size_t body = 0; body < bodies.size(); ++body) {
-    const BodyPoints& b = bodies[body];
-    const auto mat =
-        static_cast<std::int32_t>(std::find(names.begin(), names.end(), b.material) - names.begin());
+  std::vector<std::int32_t> material_of_body;
+  for (const BodyPoints& b : bodies) {
+    material_of_body.push_back(
+        static_cast<std::int32_t>(std::find(names.begin(), names.end(), b.material) - names.begin()));
     BodySummary summary;
     summary.name = b.name;
     summary.material = b.material;
     summary.particles = b.positions_m.size();
-    summary.mass_kg = static_cast<double>(summary.particles) * t.mass_kg[static_cast<std::size_t>(mat)];
+    summary.mass_kg =
+        static_cast<double>(summary.particles) * t.mass_kg[static_cast<std::size_t>(material_of_body.back())];
     summary.nominal_mass_kg = find_material(b.material)->density_kg_per_m3 * b.nominal_volume_m3;
     summary.front_z_m = b.front_z_m;
     summary.rear_z_m = b.rear_z_m;
-    for (std::size_t p = 0; p < b.positions_m.size(); ++p, ++i) {
-      s.id[i] = i;
-      s.x_m[i] = s.x0_m[i] = b.positions_m[p].x;
-      s.y_m[i] = s.y0_m[i] = b.positions_m[p].y;
-      s.z_m[i] = s.z0_m[i] = b.positions_m[p].z;
-      s.vx_m_per_s[i] = b.velocity_m_per_s.x;
-      s.vy_m_per_s[i] = b.velocity_m_per_s.y;
-      s.vz_m_per_s[i] = b.velocity_m_per_s.z;
-      s.body[i] = static_cast<std::int32_t>(body);
-      s.material[i] = mat;
-      s.fixed[i] = b.fixed[p];
-      summary.fixed_particles += b.fixed[p];
-    }
+    for (std::uint8_t f : b.fixed) summary.fixed_particles += f;
     sys.bodies.push_back(summary);
   }
-
-  sys.bond_count = bond_initial_neighbors(s, t.r0_m, sys.bonds);
+  PlacedParticles placed = place_bodies(std::move(bodies), material_of_body, t.r0_m, t.list_cutoff_m);
+  sys.state = std::move(placed.state);
+  sys.bonds = std::move(placed.bonds);
+  sys.bond_count = placed.bond_count;
+  const ParticleState& s = sys.state;
   for (std::size_t p = 0; p < s.size(); ++p)
     sys.bodies[static_cast<std::size_t>(s.body[p])].bonds +=
         static_cast<std::uint64_t>(sys.bonds.intact_count(p));

@@ -5,6 +5,7 @@
 #include "dem/bond_slots.hpp"
 #include "dem/interactions.hpp"
 #include "dem/particle_state.hpp"
+#include "geometry/bodies.hpp"
 #include "materials/model_parameters.hpp"
 #include "scenario/scenario.hpp"
 
@@ -41,8 +42,26 @@ inline constexpr double kBondingTolerance = 0.05;
 
 BuiltSystem build_system(const Scenario& scenario);
 
-// Bonds every pair of particles of the same body closer than (1 + kBondingTolerance) r0.
-// Returns the number of bonds; throws if a particle would get more than kMaxBondsPerParticle.
+// Particles and bonds of laid-out bodies, for the scenario builder and the benchmark.
+struct PlacedParticles {
+  ParticleState state;
+  BondSlots bonds;
+  std::uint64_t bond_count = 0;
+};
+
+// Fills the state body by body (body id = index in `bodies`, material index from
+// material_of_body), each body's particles in Morton order of their cell of the
+// neighbour grid (cells of list_radius_m), so that neighbours in space are
+// neighbours in memory and particles of one cell come in runs; ids follow storage
+// order. Then bonds the initial neighbours. The points are released as they are
+// copied, to keep the peak memory low.
+PlacedParticles place_bodies(std::vector<BodyPoints> bodies,
+                             const std::vector<std::int32_t>& material_of_body, double r0_m,
+                             double list_radius_m);
+
+// Bonds every pair of particles of the same body closer than (1 + kBondingTolerance) r0,
+// slots ordered by the partner's id. Returns the number of bonds; throws if a particle
+// would get more than kMaxBondsPerParticle.
 std::uint64_t bond_initial_neighbors(const ParticleState& state, double r0_m, BondSlots& bonds);
 
 }  // namespace hvisim

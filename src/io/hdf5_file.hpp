@@ -65,6 +65,14 @@ inline hid_t hdf5_native_type<std::uint32_t>() {
   return H5T_NATIVE_UINT32;
 }
 template <>
+inline hid_t hdf5_native_type<std::uint16_t>() {
+  return H5T_NATIVE_UINT16;
+}
+template <>
+inline hid_t hdf5_native_type<float>() {
+  return H5T_NATIVE_FLOAT;
+}
+template <>
 inline hid_t hdf5_native_type<std::uint8_t>() {
   return H5T_NATIVE_UINT8;
 }

@@ -121,8 +121,8 @@ TEST(BondPairs, ListsEachIntactBondOnceWithTheLowerIndexFirst) {
   BondSlots slots;
   slots.resize(4);
   const auto link = [&](std::uint32_t i, std::uint32_t j, int si, int sj) {
-    slots.of(i)[si] = j;
-    slots.of(j)[sj] = i;
+    slots.bond(i, si, j);
+    slots.bond(j, sj, i);
   };
   link(0, 2, 0, 0);
   link(1, 2, 0, 1);

@@ -41,8 +41,12 @@ Checkpoint sample(std::int64_t step) {
     c.state.broken_energy_J[i] = 1e-300;
   }
   c.bonds.resize(3);
-  c.bonds.of(0)[0] = 1;
-  c.bonds.of(1)[0] = 0;
+  c.bonds.bond(0, 0, 1);
+  c.bonds.bond(1, 0, 0);
+  c.bonds.bond(1, 1, 2);  // a broken bond keeps its partner
+  c.bonds.bond(2, 0, 1);
+  c.bonds.intact_mask[1] &= static_cast<std::uint16_t>(~2u);
+  c.bonds.intact_mask[2] = 0;
   c.statistics.initial_energy_J = 123.456;
   c.statistics.initial_momentum_kg_m_per_s = {0, 0, 0.19};
   c.statistics.max_energy_drift = 3e-6;
@@ -71,6 +75,7 @@ TEST(Checkpoint, RoundTripIsExact) {
   EXPECT_EQ(r.state.fixed, c.state.fixed);
   EXPECT_EQ(r.state.broken_energy_J, c.state.broken_energy_J);
   EXPECT_EQ(r.bonds.partner, c.bonds.partner);
+  EXPECT_EQ(r.bonds.intact_mask, c.bonds.intact_mask);
   EXPECT_EQ(r.statistics.initial_energy_J, 123.456);
   EXPECT_EQ(r.statistics.initial_momentum_kg_m_per_s, c.statistics.initial_momentum_kg_m_per_s);
   EXPECT_EQ(r.statistics.wall_time_s, 12.5);

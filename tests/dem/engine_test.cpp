@@ -36,8 +36,8 @@ Simulation bonded_pair(double r0, double k, double m, double v, double dt, doubl
   s.vx_m_per_s = {-0.5 * v, 0.5 * v};
   BondSlots bonds;
   bonds.resize(2);
-  bonds.of(0)[0] = 1;
-  bonds.of(1)[0] = 0;
+  bonds.bond(0, 0, 1);
+  bonds.bond(1, 0, 0);
   return Simulation(std::move(s), std::move(bonds), one_material_table(r0, k, m, failure_strain), dt, 0.3);
 }
 

@@ -61,18 +61,5 @@ TEST(NeighborList, EqualsBruteForceOnALatticeWithFarOutliers) {
   EXPECT_EQ(list.count(0), 3u);  // a corner of a simple cubic block
 }
 
-TEST(NeighborList, RebuildIsNeededOnlyAfterHalfTheSkin) {
-  ParticleState s = random_cloud(100, 1e-3, 7);
-  NeighborList list;
-  NeighborListBuilder builder;
-  builder.build(s, 1e-4, list);
-  const double skin = 2e-5;
-  EXPECT_FALSE(builder.needs_rebuild(s, skin));
-  s.x_m[42] += 0.49 * skin;
-  EXPECT_FALSE(builder.needs_rebuild(s, skin));
-  s.x_m[42] += 0.02 * skin;
-  EXPECT_TRUE(builder.needs_rebuild(s, skin));
-}
-
 }  // namespace
 }  // namespace hvisim

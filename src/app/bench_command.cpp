@@ -1,0 +1,121 @@
+// hvisim bench: the fixed impact scene, timed. Prints a table, or JSON with --json.
+#include "app/commands.hpp"
+#include "app/run_session.hpp"
+
+#include "bench/bench_run.hpp"
+#include "io/snapshot_writer.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+namespace hvisim {
+namespace {
+
+nlohmann::ordered_json to_json(const BenchResult& r) {
+  nlohmann::ordered_json j;
+  j["scene"] = r.scene;
+  j["description"] = r.description;
+  j["particles"] = r.particles;
+  j["steps"] = r.steps;
+  j["threads"] = r.threads;
+  j["dt_s"] = r.dt_s;
+  j["particle_steps_per_second"] = r.particle_steps_per_second;
+  j["bytes_per_particle"] = r.bytes_per_particle;
+  j["engine_bytes_per_particle"] = r.engine_bytes_per_particle;
+  j["phases"] = {{"bond_forces", r.phases.bond_forces_s},
+                 {"contact_forces", r.phases.contact_forces_s},
+                 {"neighbor_build", r.phases.neighbor_build_s},
+                 {"integration", r.phases.integration_s},
+                 {"output", r.output_s}};
+  j["setup_s"] = r.setup_s;
+  j["stepping_s"] = r.stepping_s;
+  j["contacts_per_particle"] = r.contacts_per_particle;
+  j["slot_partners_per_particle"] = r.slot_partners_per_particle;
+  j["bonds_per_particle_start"] = r.bonds_per_particle_start;
+  j["bonds_per_particle_end"] = r.bonds_per_particle_end;
+  j["bonds_broken"] = r.bonds_broken;
+  j["neighbor_builds"] = r.neighbor_builds;
+  j["energy_drift"] = r.energy_drift;
+  j["state_checksum"] = r.state_checksum;
+  return j;
+}
+
+void print_table(const BenchResult& r) {
+  fmt::print("scene      {}: {}\n", r.scene, r.description);
+  fmt::print("particles  {}   steps {}   threads {}   dt {:.4g} s\n", r.particles, r.steps, r.threads,
+             r.dt_s);
+  fmt::print("speed      {:.3f} M particle-steps/s ({:.4g} s for the steps, {:.3g} s setup)\n",
+             r.particle_steps_per_second / 1e6, r.stepping_s, r.setup_s);
+  fmt::print(
+      "memory     {:.0f} bytes/particle peak resident growth, {:.0f} bytes/particle in engine arrays\n",
+      r.bytes_per_particle, r.engine_bytes_per_particle);
+  const auto share = [&](double s) { return r.stepping_s > 0 ? 100.0 * s / r.stepping_s : 0.0; };
+  fmt::print("phases     bond forces     {:8.3f} s  {:5.1f} %\n", r.phases.bond_forces_s,
+             share(r.phases.bond_forces_s));
+  fmt::print("           contact forces  {:8.3f} s  {:5.1f} %\n", r.phases.contact_forces_s,
+             share(r.phases.contact_forces_s));
+  fmt::print("           neighbour build {:8.3f} s  {:5.1f} %  ({} builds)\n", r.phases.neighbor_build_s,
+             share(r.phases.neighbor_build_s), r.neighbor_builds);
+  fmt::print("           integration     {:8.3f} s  {:5.1f} %\n", r.phases.integration_s,
+             share(r.phases.integration_s));
+  fmt::print("           output          {:8.3f} s  (one snapshot, after the steps)\n", r.output_s);
+  fmt::print(
+      "per        {:.2f} contacts, {:.2f} bond-slot partners, {:.2f} -> {:.2f} intact bonds; {} bonds "
+      "broke\n",
+      r.contacts_per_particle, r.slot_partners_per_particle, r.bonds_per_particle_start,
+      r.bonds_per_particle_end, r.bonds_broken);
+  fmt::print("check      energy drift {:.2e}, state checksum {}\n", r.energy_drift, r.state_checksum);
+}
+
+}  // namespace
+
+int bench_command(const BenchCommandOptions& options) {
+  BenchOptions o;
+  try {
+    o.scene = parse_bench_scene(options.scene);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "hvisim bench: {}\n", e.what());
+    return kExitBadInput;
+  }
+  o.particles = options.particles;
+  o.steps = options.steps;
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  if (!options.json)
+    o.progress = [](std::int64_t done, std::int64_t total) {
+      fmt::print(stderr, "\rstep {} / {}", done, total);
+      if (done == total) fmt::print(stderr, "\n");
+    };
+
+  // The output phase writes one snapshot into a temporary folder, removed afterwards.
+  const std::filesystem::path out_dir =
+      std::filesystem::temp_directory_path() / fmt::format("hvisim-bench-{}", ::getpid());
+  if (options.output)
+    o.write_output = [&](const Simulation& sim) {
+      io::SnapshotSeries series(out_dir, {"projectile", "plate1"},
+                                {o.scene == BenchSceneKind::lammps ? "lj" : "Al6061-T6"});
+      SnapshotScratch scratch;
+      series.write(snapshot_frame(sim, scratch));
+    };
+  BenchResult r;
+  try {
+    r = run_bench(o);
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove_all(out_dir, ignored);
+    fmt::print(stderr, "hvisim bench: {}\n", e.what());
+    return kExitRunFailed;
+  }
+  std::error_code ignored;
+  std::filesystem::remove_all(out_dir, ignored);
+  if (options.json)
+    fmt::print("{}\n", to_json(r).dump(2));
+  else
+    print_table(r);
+  return kExitOk;
+}
+
+}  // namespace hvisim

@@ -1,0 +1,50 @@
+// `hvisim bench`: runs a bench scene for a fixed number of steps and measures
+// particle-steps per second, the time of each phase, and memory per particle.
+#pragma once
+
+#include "bench/bench_scene.hpp"
+#include "dem/simulation.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace hvisim {
+
+struct BenchOptions {
+  BenchSceneKind scene = BenchSceneKind::aluminium;
+  std::size_t particles = 0;  // 0: the reference size (kReferenceParticles)
+  std::int64_t steps = 1000;
+  // Called once after the last step and timed as the output phase (e.g. one snapshot); may be empty.
+  std::function<void(const Simulation&)> write_output;
+  // Called every few hundred steps with (steps done, steps); may be empty.
+  std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+struct BenchResult {
+  std::string scene, description;
+  std::size_t particles = 0;
+  std::int64_t steps = 0;
+  int threads = 0;
+  double dt_s = 0;
+  double setup_s = 0;  // lattice, bonds, first neighbour list and forces
+  double stepping_s = 0;
+  double output_s = 0;
+  double particle_steps_per_second = 0;  // particles * steps / stepping_s
+  PhaseTimes phases;                     // stepping_s split by phase
+  double bytes_per_particle = 0;         // growth of the peak resident memory over the run / particles
+  double engine_bytes_per_particle = 0;  // heap held by the engine's arrays / particles
+  double contacts_per_particle = 0;      // neighbour-list entries (bond-slot partners not included)
+  double slot_partners_per_particle = 0;
+  double bonds_per_particle_start = 0,
+         bonds_per_particle_end = 0;  // intact bonds (each counted on both sides)
+  std::uint64_t bonds_broken = 0;
+  std::size_t neighbor_builds = 0;
+  double energy_drift = 0;  // |E_end - E_0| / E_0
+  std::string state_checksum;
+};
+
+BenchResult run_bench(const BenchOptions& options);
+
+}  // namespace hvisim
