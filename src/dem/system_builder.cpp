@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace hvisim {
@@ -44,6 +45,60 @@ std::uint64_t bond_initial_neighbors(const ParticleState& state, double r0_m, Bo
     throw std::logic_error("particle " + std::to_string(state.id[offender]) +
                            " has more than 12 initial neighbours");
   return slots / 2;
+}
+
+double first_contact_time_s(const ParticleState& s, double r0_m, Vec3 v) {
+  const double speed = norm(v);
+  if (!(speed > 0)) return 0.0;
+  const Vec3 d = (1.0 / speed) * v;
+  // Only particles near the faces that meet can touch first: the plate's normal is z,
+  // so the projectile's particles within 2 r0 (in z) of its leading layer, and the
+  // plate's within 2 r0 of its front layer.
+  double lead = -1e300, face = 1e300;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.body[i] == 0) lead = std::max(lead, s.z_m[i]);
+    if (s.body[i] == 1) face = std::min(face, s.z_m[i]);
+  }
+  std::vector<Vec3> front, target;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 p{s.x_m[i], s.y_m[i], s.z_m[i]};
+    if (s.body[i] == 0 && p.z > lead - 2 * r0_m) front.push_back(p);
+    if (s.body[i] == 1 && p.z < face + 2 * r0_m) target.push_back(p);
+  }
+  if (front.empty() || target.empty()) return 0.0;
+  // Plate particles by their cell (size r0) in the plane across d, to find those within
+  // r0 of each projectile particle's path.
+  const Vec3 e1 = std::abs(d.x) < 0.9 ? Vec3{0, -d.z, d.y} : Vec3{-d.y, d.x, 0};
+  const Vec3 u = (1.0 / norm(e1)) * e1;
+  const Vec3 w{d.y * u.z - d.z * u.y, d.z * u.x - d.x * u.z, d.x * u.y - d.y * u.x};
+  const auto cell = [&](Vec3 p) {
+    return std::pair<long long, long long>{static_cast<long long>(std::floor(dot(p, u) / r0_m)),
+                                           static_cast<long long>(std::floor(dot(p, w) / r0_m))};
+  };
+  std::map<std::pair<long long, long long>, std::vector<Vec3>> by_cell;
+  for (const Vec3& q : target) by_cell[cell(q)].push_back(q);
+  double earliest = 1e300;
+  for (const Vec3& p : front) {
+    const auto [cu, cw] = cell(p);
+    for (long long a = cu - 1; a <= cu + 1; ++a)
+      for (long long b = cw - 1; b <= cw + 1; ++b) {
+        const auto it = by_cell.find({a, b});
+        if (it == by_cell.end()) continue;
+        for (const Vec3& q : it->second) {
+          // |D + d s| = r0 with D = p - q and s = distance flown: s^2 + 2 (D.d) s + |D|^2 - r0^2 = 0.
+          const Vec3 D = p - q;
+          const double b_half = dot(D, d), c0 = dot(D, D) - r0_m * r0_m;
+          const double disc = b_half * b_half - c0;
+          if (disc < 0) continue;
+          const double flown = -b_half - std::sqrt(disc);
+          if (flown >= 0)
+            earliest = std::min(earliest, flown);
+          else if (c0 <= 0)
+            earliest = 0;  // already within r0
+        }
+      }
+  }
+  return earliest < 1e300 ? earliest / speed : 0.0;
 }
 
 PlacedParticles place_bodies(std::vector<BodyPoints> bodies,
@@ -129,9 +184,10 @@ BuiltSystem build_system(const Scenario& scenario) {
         static_cast<std::uint64_t>(sys.bonds.intact_count(p));
   for (BodySummary& b : sys.bodies) b.bonds /= 2;
 
-  // First contact: the leading particle starts kStartGapOverR0 r0 (in z) from the first layer.
-  const double vz = scenario.projectile.speed_m_per_s * std::cos(scenario.projectile.obliquity_rad);
-  sys.contact_time_s = vz > 0 ? (kStartGapOverR0 - 1.0) * t.r0_m / vz : 0.0;
+  // First contact: the leading layer starts kStartGapOverR0 r0 (in z) from the first
+  // plate layer, but its particles may sit over gaps of that layer: compute it.
+  const Vec3 v = scenario.projectile.speed_m_per_s * flight_direction(scenario.projectile);
+  sys.contact_time_s = first_contact_time_s(s, t.r0_m, v);
   return sys;
 }
 

@@ -59,6 +59,12 @@ PlacedParticles place_bodies(std::vector<BodyPoints> bodies,
                              const std::vector<std::int32_t>& material_of_body, double r0_m,
                              double list_radius_m);
 
+// Time until the first projectile particle (body 0), flying at velocity v, comes within
+// r0 of a particle of the first plate (body 1, normal z): the earliest root of
+// |p + v t - q| = r0 over the pairs (p, q) of their facing layers. 0 if none ever
+// comes that close.
+double first_contact_time_s(const ParticleState& state, double r0_m, Vec3 velocity_m_per_s);
+
 // Bonds every pair of particles of the same body closer than (1 + kBondingTolerance) r0,
 // slots ordered by the partner's id. Returns the number of bonds; throws if a particle
 // would get more than kMaxBondsPerParticle.
