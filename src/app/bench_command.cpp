@@ -83,6 +83,7 @@ int bench_command(const BenchCommandOptions& options) {
   }
   o.particles = options.particles;
   o.steps = options.steps;
+  o.bonds = options.bonds;
   if (options.threads > 0) omp_set_num_threads(options.threads);
   if (!options.json)
     o.progress = [](std::int64_t done, std::int64_t total) {

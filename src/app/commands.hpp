@@ -40,6 +40,7 @@ struct BenchCommandOptions {
   int threads = 0;
   bool json = false;
   bool output = true;  // time the writing of one snapshot
+  bool bonds = true;   // false: repulsion only
 };
 
 int run_command(const RunOptions& options);

@@ -65,6 +65,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "Print JSON instead of a table");
   bench_cmd->add_flag(
       "--no-output", [&](std::int64_t) { bench.output = false; }, "Do not time the writing of a snapshot");
+  bench_cmd->add_flag(
+      "--no-bonds", [&](std::int64_t) { bench.bonds = false; },
+      "Repulsion only: no bonds, every pair a plain contact (as bench/lammps/in.repulsion.lmp)");
 
   try {
     app.parse(argc, argv);

@@ -22,7 +22,7 @@ BenchResult run_bench(const BenchOptions& o) {
 
   BenchResult r;
   const Clock::time_point setup_start = Clock::now();
-  BenchScene scene = make_bench_scene(o.scene, o.particles);
+  BenchScene scene = make_bench_scene(o.scene, o.particles, o.bonds);
   r.scene = scene.name;
   r.description = scene.description;
   r.dt_s = scene.dt_s;

@@ -16,6 +16,7 @@ struct BenchOptions {
   BenchSceneKind scene = BenchSceneKind::aluminium;
   std::size_t particles = 0;  // 0: the reference size (kReferenceParticles)
   std::int64_t steps = 1000;
+  bool bonds = true;  // false: repulsion only
   // Called once after the last step and timed as the output phase (e.g. one snapshot); may be empty.
   std::function<void(const Simulation&)> write_output;
   // Called every few hundred steps with (steps done, steps); may be empty.

@@ -47,7 +47,7 @@ BenchSceneKind parse_bench_scene(const std::string& name) {
   throw std::invalid_argument(fmt::format("unknown bench scene '{}': use aluminium or lammps", name));
 }
 
-BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles) {
+BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles, bool bonds) {
   const double scale =
       target_particles == 0
           ? 1.0
@@ -95,6 +95,11 @@ BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles) {
     b.particles = place(s);
   }
   t.list_cutoff_m = t.r0_m * (1.0 + b.skin_fraction);
+  if (!bonds) {
+    b.particles.bonds.resize(b.particles.state.size());
+    b.particles.bond_count = 0;
+    b.name += "-no-bonds";
+  }
   return b;
 }
 

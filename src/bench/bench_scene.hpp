@@ -38,6 +38,8 @@ struct BenchScene {
 BenchSceneKind parse_bench_scene(const std::string& name);
 
 // Builds the scene with about `target_particles` particles (0: the reference size).
-BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles);
+// Without bonds every pair is a plain contact (the repulsion-only cost, as the
+// LAMMPS deck in.repulsion.lmp).
+BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles, bool bonds = true);
 
 }  // namespace hvisim

@@ -130,9 +130,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
       c.bonds.intact_mask = f.read<std::uint16_t>("bond_intact_mask", 0);
     } else {  // version 1 cleared the slot of a broken bond: every listed partner is intact
       c.bonds.intact_mask.assign(n, 0);
-      for (std::size_t i = 0; i < n && c.bonds.partner.size() == n * kMaxBondsPerParticle; ++i)
+      for (std::size_t i = 0; i < n && c.bonds.partner.size() == n * kMaxBondsPerParticle; ++i) {
+        std::uint32_t* slot = c.bonds.of(i);
+        int used = 0;  // move the partners to the front, in order (slots fill from the front)
         for (int b = 0; b < kMaxBondsPerParticle; ++b)
-          if (c.bonds.of(i)[b] != kNoBond) c.bonds.intact_mask[i] |= static_cast<std::uint16_t>(1u << b);
+          if (slot[b] != kNoBond) slot[used++] = slot[b];
+        for (int b = used; b < kMaxBondsPerParticle; ++b) slot[b] = kNoBond;
+        c.bonds.intact_mask[i] = static_cast<std::uint16_t>((1u << used) - 1);
+      }
     }
     if (s.x_m.size() != n || s.vx_m_per_s.size() != n || s.body.size() != n ||
         s.broken_energy_J.size() != n || c.bonds.partner.size() != n * kMaxBondsPerParticle ||

@@ -4,7 +4,8 @@
 //
 // A bond i-j appears in both particles' slots, so each particle computes its own
 // bond forces without writing to its partner (no atomics, any thread count gives
-// the same bits). Slots are ordered by the partner's id.
+// the same bits). Slots are ordered by the partner's id and filled from the front
+// (an empty slot is followed only by empty slots).
 //
 // A broken bond keeps its partner in the slot for good: the force pass evaluates
 // the pair's repulsion from the slot (a slot partner, bonded or not, is a

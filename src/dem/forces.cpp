@@ -91,6 +91,55 @@ inline SlotSums slot_forces(const double* x, const double* y, const double* z, s
   return sum;
 }
 
+struct ContactSums {
+  double fx = 0, fy = 0, fz = 0, pair_J = 0, min_r2 = kInfinity;
+};
+
+// LJ repulsion of particle i with its list contacts index[0 .. count), the same
+// way as slot_forces: blocks of up to kBlock contacts, a branch-free loop the
+// compiler vectorises (gathers; pairs at r >= r0 masked to zero), then the sums
+// in list order.
+template <bool kMeasure>
+inline void contact_forces(const double* x, const double* y, const double* z, const std::int32_t* material,
+                           std::size_t i, const std::uint32_t* index, std::size_t count,
+                           const InteractionTable& table, double r0_sq, double sigma_sq, ContactSums& sum) {
+  constexpr std::size_t kBlock = 16;
+  const double xi = x[i], yi = y[i], zi = z[i];
+  const double* eps_row =
+      table.epsilon_J.data() + static_cast<std::size_t>(material[i] * table.material_count);
+  for (std::size_t first = 0; first < count; first += kBlock) {
+    const std::size_t n = std::min(kBlock, count - first);
+    double fdx[kBlock], fdy[kBlock], fdz[kBlock], pair_J[kBlock], r2s[kBlock];
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto j = static_cast<std::int32_t>(index[first + k]);
+      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const bool inside = r2 < r0_sq;
+      const double eps = eps_row[material[j]];
+      const double inv_r2 = 1.0 / r2;
+      const double s2 = sigma_sq * inv_r2;
+      const double s6 = s2 * s2 * s2;
+      const double f = inside ? 24.0 * eps * s6 * (2.0 * s6 - 1.0) * inv_r2 : 0.0;
+      fdx[k] = f * dx;
+      fdy[k] = f * dy;
+      fdz[k] = f * dz;
+      if constexpr (kMeasure) {
+        pair_J[k] = inside ? 0.5 * (4.0 * eps * s6 * (s6 - 1.0) + eps) : 0.0;
+        r2s[k] = inside ? r2 : kInfinity;
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      sum.fx += fdx[k];
+      sum.fy += fdy[k];
+      sum.fz += fdz[k];
+      if constexpr (kMeasure) {
+        sum.pair_J += pair_J[k];
+        sum.min_r2 = std::min(sum.min_r2, r2s[k]);
+      }
+    }
+  }
+}
+
 template <bool kMeasure>
 ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList& contacts,
                           const InteractionTable& table, double half_dt_s, PotentialEnergies* energies) {
@@ -127,7 +176,11 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
                             table.stiffness_N_per_m[mi],
                             table.epsilon(s.material[i], s.material[i]),
                             sigma_sq};
-      const SlotSums sum = slot_forces<kMeasure>(x, y, z, i, bonds.of(i), bonds.intact_mask[i], c);
+      // Slots fill from the front (bond_slots.hpp): an empty first slot means no partners.
+      const std::uint32_t* partner = bonds.of(i);
+      const SlotSums sum = partner[0] == kNoBond
+                               ? SlotSums{}
+                               : slot_forces<kMeasure>(x, y, z, i, partner, bonds.intact_mask[i], c);
       const std::size_t l = i - begin;
       fx[l] = sum.fx;
       fy[l] = sum.fy;
@@ -146,31 +199,19 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
 
     // 2. Other contacts: LJ repulsion for list pairs closer than r0.
     for (std::size_t i = begin; i < end; ++i) {
-      const double xi = x[i], yi = y[i], zi = z[i];
-      const int mi = s.material[i];
+      const std::uint32_t first = contacts.offset[i], count = contacts.offset[i + 1] - first;
+      if (count == 0) continue;
+      ContactSums c;
+      contact_forces<kMeasure>(x, y, z, s.material.data(), i, contacts.index.data() + first, count, table,
+                               r0_sq, sigma_sq, c);
       const std::size_t l = i - begin;
-      double cx = 0, cy = 0, cz = 0, cpair_J = 0, cmin_r2 = kInfinity;
-      for (std::uint32_t k = contacts.offset[i]; k < contacts.offset[i + 1]; ++k) {
-        const std::uint32_t j = contacts.index[k];
-        const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= r0_sq) continue;
-        const ForceAndEnergy fe = lj_repulsion(r2, table.epsilon(mi, s.material[j]), sigma_sq);
-        cx += fe.force_over_r * dx;
-        cy += fe.force_over_r * dy;
-        cz += fe.force_over_r * dz;
-        if constexpr (kMeasure) {
-          cpair_J += 0.5 * fe.energy_J;
-          cmin_r2 = std::min(cmin_r2, r2);
-        }
-      }
-      fx[l] += cx;
-      fy[l] += cy;
-      fz[l] += cz;
+      fx[l] += c.fx;
+      fy[l] += c.fy;
+      fz[l] += c.fz;
       if constexpr (kMeasure) {
-        pair_J += cpair_J;
-        if (cmin_r2 < min_r2) {
-          min_r2 = cmin_r2;
+        pair_J += c.pair_J;
+        if (c.min_r2 < min_r2) {
+          min_r2 = c.min_r2;
           closest = static_cast<std::uint32_t>(i);
         }
       }
