@@ -74,3 +74,5 @@ if(HVISIM_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
+
+add_subdirectory(bench/micro)

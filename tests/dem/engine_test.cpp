@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <chrono>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace hvisim {
 namespace {
@@ -160,6 +162,118 @@ TEST(Engine, ResultsAreBitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_GT(one.broken, 0u);
   EXPECT_EQ(one.broken, two.broken);
   EXPECT_EQ(one.checksum, two.checksum);
+}
+
+TEST(Engine, NeighbourRebuildsFollowTheDisplacementBound) {
+  // One free particle at constant speed v: the bound grows by v dt per step and
+  // the list is rebuilt in the step where it first exceeds skin/2, then restarts
+  // from 0. With skin/2 = 10.5 v dt that is every 11th step (the ratio is far
+  // from an integer, so rounding of the running sum cannot move a rebuild).
+  const double r0 = 1e-4, skin_fraction = 0.3, v = 700.0;
+  const double half_skin = 0.5 * skin_fraction * r0;
+  const double dt = half_skin / (10.5 * v);
+  ParticleState s;
+  s.resize(1);
+  s.id = {0};
+  s.x_m = {-3e-3};  // negative coordinates, crossing cells of the grid
+  s.vx_m_per_s = {0.6 * v};
+  s.vy_m_per_s = {0.8 * v};
+  BondSlots bonds;
+  bonds.resize(1);
+  Simulation sim(std::move(s), std::move(bonds), one_material_table(r0, 8e6, 2e-9, 0.05), dt, skin_fraction);
+  EXPECT_EQ(sim.neighbor_builds(), 1u);  // the build of the constructor
+  const int steps = 100;
+  const int every = 11;
+  for (int k = 1; k <= steps; ++k) {
+    sim.step(false);
+    ASSERT_EQ(sim.neighbor_builds(), 1u + static_cast<std::size_t>(k / every)) << "after step " << k;
+  }
+  // The bound-based estimate 1 + floor(K v dt / (skin/2)), within one build.
+  const double estimate = 1 + std::floor(steps * v * dt / half_skin);
+  EXPECT_LE(std::abs(static_cast<double>(sim.neighbor_builds()) - estimate), 1.0);
+  // The particle moved freely: exactly v per unit time (no forces, no neighbours).
+  EXPECT_NEAR(sim.state().x_m[0], -3e-3 + 0.6 * v * steps * dt, 1e-12);
+  EXPECT_EQ(sim.state().vx_m_per_s[0], 0.6 * v);
+}
+
+TEST(Engine, PhaseTimesAreNonNegativeAndFitInTheWallTimeAndMemoryIsBounded) {
+  const Scenario scenario = testing::sphere_on_plate(1.6e-3, 0.4e-3, 4e-3, 4000, 0.2e-3, 0);
+  BuiltSystem sys = build_system(scenario);
+  const TimeStepChoice dt = choose_time_step(sys.table, scenario.projectile.speed_m_per_s,
+                                             scenario.model.dt_safety, scenario.model.max_step_fraction);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  Simulation sim(std::move(sys.state), std::move(sys.bonds), sys.table, dt.dt_s,
+                 scenario.model.skin_fraction);
+  const Clock::time_point t1 = Clock::now();
+  const PhaseTimes before = sim.phase_times();
+  for (int step = 1; step <= 100; ++step) sim.step(step % 10 == 0);
+  const Clock::time_point t2 = Clock::now();
+  const PhaseTimes& after = sim.phase_times();
+  const auto sum = [](const PhaseTimes& p) {
+    return p.integration_s + p.neighbor_build_s + p.bond_forces_s + p.contact_forces_s;
+  };
+  for (const PhaseTimes* p : {&before, &after}) {
+    EXPECT_GE(p->integration_s, 0.0);
+    EXPECT_GE(p->neighbor_build_s, 0.0);
+    EXPECT_GE(p->bond_forces_s, 0.0);
+    EXPECT_GE(p->contact_forces_s, 0.0);
+  }
+  EXPECT_GT(before.neighbor_build_s, 0.0);  // the constructor builds the list and computes forces
+  EXPECT_GT(after.bond_forces_s, before.bond_forces_s);
+  // Every phase is a part of the interval that encloses it, timed with the same
+  // clock, so the sums fit in the enclosing wall times; 1 us of slack for the
+  // rounding of the proportional split of the force pass.
+  const double construct_s = std::chrono::duration<double>(t1 - t0).count();
+  const double steps_s = std::chrono::duration<double>(t2 - t1).count();
+  EXPECT_LE(sum(before), construct_s + 1e-6);
+  EXPECT_LE(sum(after) - sum(before), steps_s + 1e-6);
+  EXPECT_GT(sum(after) - sum(before), 0.0);
+  // Engine memory: particle arrays (~120 B), 12 slots and the mask (50 B), lists and energies.
+  const double per_particle =
+      static_cast<double>(sim.memory_bytes()) / static_cast<double>(sim.state().size());
+  EXPECT_GT(sim.memory_bytes(), 0u);
+  EXPECT_GT(per_particle, 150.0);
+  EXPECT_LT(per_particle, 1000.0);
+}
+
+// Closest distance between a projectile particle and a bumper particle.
+double closest_cross_body_m(const ParticleState& s) {
+  double closest = 1e300;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.body[i] != 0) continue;
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      if (s.body[j] != 1) continue;
+      const double dx = s.x_m[i] - s.x_m[j], dy = s.y_m[i] - s.y_m[j], dz = s.z_m[i] - s.z_m[j];
+      closest = std::min(closest, std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+  }
+  return closest;
+}
+
+TEST(Engine, ContactTimeIsWhenTheFirstPairComesWithinR0) {
+  // A 2 mm sphere at 0.2 mm: its leading particles sit over gaps of the first plate
+  // layer, so contact comes after ~0.31 r0 of flight, not the 0.02 r0 of the z gap.
+  for (double obliquity : {0.0, 0.3}) {
+    Scenario scenario = testing::sphere_on_plate(2e-3, 0.4e-3, 4e-3, 1000, 0.2e-3, 1e-7);
+    scenario.projectile.obliquity_rad = obliquity;
+    BuiltSystem sys = build_system(scenario);
+    const double r0 = sys.table.r0_m, t_contact = sys.contact_time_s;
+    EXPECT_GT(t_contact, 0.0);
+    // Free flight until contact: move the projectile by hand and check the distance.
+    const auto at = [&](double t) {
+      ParticleState s = sys.state;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        s.x_m[i] += t * s.vx_m_per_s[i];
+        s.y_m[i] += t * s.vy_m_per_s[i];
+        s.z_m[i] += t * s.vz_m_per_s[i];
+      }
+      return closest_cross_body_m(s);
+    };
+    EXPECT_NEAR(at(t_contact), r0, 1e-9 * r0);
+    EXPECT_GT(at(0.99 * t_contact), r0);
+    EXPECT_LT(at(1.01 * t_contact), r0);
+  }
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // The cell-list neighbour search gives exactly the brute-force pairs, in the same order.
 #include "dem/neighbor_list.hpp"
+#include "dem/system_builder.hpp"
+#include "geometry/lattice.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <random>
 
 namespace hvisim {
@@ -59,6 +62,110 @@ TEST(NeighborList, EqualsBruteForceOnALatticeWithFarOutliers) {
   expect_equal_lists(list, brute_force_neighbor_list(s, 1.3 * r0));
   EXPECT_EQ(list.count(n), 1u);
   EXPECT_EQ(list.count(0), 3u);  // a corner of a simple cubic block
+}
+
+void expect_sorted_without_self(const NeighborList& list) {
+  for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
+    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+      ASSERT_NE(list.index[k], i) << "particle " << i << " lists itself";
+      if (k > list.offset[i]) {
+        ASSERT_LT(list.index[k - 1], list.index[k]) << "list of " << i << " not sorted";
+      }
+    }
+}
+
+// An FCC block centred on the origin (half of it at negative coordinates) in two
+// bodies, bonded at t = 0 and then perturbed by up to +-8 % r0; plus outliers: a
+// bonded pair far out at negative x, a contact pair of two bodies far out at
+// positive x, and a particle exactly 2^21 cells (the wrap of the packed cell key)
+// away from a lattice particle, which lands in that particle's hashed cell but
+// is no neighbour of it.
+struct BondedCloud {
+  ParticleState state;
+  BondSlots bonds;
+  double radius_m = 0;
+};
+
+BondedCloud perturbed_bonded_lattice() {
+  const double r0 = 1e-4;
+  BondedCloud c;
+  c.radius_m = 1.3 * r0;
+  const std::vector<Vec3> pts = lattice_points_in_box(LatticeType::fcc, r0, {0, 0, 0},
+                                                      {-6 * r0, -6 * r0, -3 * r0}, {6 * r0, 6 * r0, 3 * r0});
+  const std::size_t lattice = pts.size();
+  ParticleState& s = c.state;
+  s.resize(lattice + 5);
+  for (std::size_t i = 0; i < lattice; ++i) {
+    s.id[i] = i;
+    s.x_m[i] = pts[i].x;
+    s.y_m[i] = pts[i].y;
+    s.z_m[i] = pts[i].z;
+    s.body[i] = pts[i].z < 0 ? 1 : 2;  // two bodies: no bonds across z = 0
+  }
+  const auto put = [&](std::size_t i, double x, double y, double z, int body) {
+    s.id[i] = i;
+    s.x_m[i] = x;
+    s.y_m[i] = y;
+    s.z_m[i] = z;
+    s.body[i] = body;
+  };
+  put(lattice + 0, -3.7, -0.2, -1.1, 3);  // a bonded pair far out, negative coordinates
+  put(lattice + 1, -3.7 + 0.8 * r0, -0.2, -1.1, 3);
+  put(lattice + 2, 4.1, 0.3, 0.0, 4);  // a contact pair of two bodies, far out
+  put(lattice + 3, 4.1, 0.3 + 0.9 * r0, 0.0, 5);
+  EXPECT_GT(bond_initial_neighbors(s, r0, c.bonds), 3 * lattice);
+  std::mt19937 rng(99u);
+  std::uniform_real_distribution<double> jitter(-0.08 * r0, 0.08 * r0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.x_m[i] += jitter(rng);
+    s.y_m[i] += jitter(rng);
+    s.z_m[i] += jitter(rng);
+  }
+  // Last, unperturbed: 2^21 cells of the list radius from lattice particle 0 in x (no bonds: its own body).
+  put(lattice + 4, s.x_m[0] + static_cast<double>(1ull << 21) * c.radius_m, s.y_m[0], s.z_m[0], 6);
+  return c;
+}
+
+TEST(NeighborList, WithSlotPartnersEqualsBruteForceExclusionOnAPerturbedBondedLattice) {
+  const BondedCloud c = perturbed_bonded_lattice();
+  const std::size_t n = c.state.size();
+  NeighborList with_slots, without_slots;
+  NeighborListBuilder builder;  // one builder for both builds: reused buffers must not leak entries
+  builder.build(c.state, c.radius_m, without_slots);
+  builder.build(c.state, c.radius_m, with_slots, &c.bonds);
+  expect_equal_lists(with_slots, brute_force_neighbor_list(c.state, c.radius_m, &c.bonds));
+  expect_equal_lists(without_slots, brute_force_neighbor_list(c.state, c.radius_m));
+  expect_sorted_without_self(with_slots);
+  expect_sorted_without_self(without_slots);
+  // Leaving out the slot partners removes most pairs of an intact solid, but not
+  // the contacts across the two bodies.
+  EXPECT_LT(with_slots.index.size(), without_slots.index.size() / 4);
+  EXPECT_GT(with_slots.index.size(), 100u);
+  // The far bonded pair: only slot partners of each other, so no contacts.
+  EXPECT_EQ(without_slots.count(n - 5), 1u);
+  EXPECT_EQ(with_slots.count(n - 5), 0u);
+  EXPECT_EQ(with_slots.count(n - 4), 0u);
+  // The far contact pair of two bodies: listed both ways.
+  ASSERT_EQ(with_slots.count(n - 3), 1u);
+  EXPECT_EQ(with_slots.index[with_slots.offset[n - 3]], n - 2);
+  ASSERT_EQ(with_slots.count(n - 2), 1u);
+  EXPECT_EQ(with_slots.index[with_slots.offset[n - 2]], n - 3);
+  // The particle in a wrapped cell has no neighbours.
+  EXPECT_EQ(without_slots.count(n - 1), 0u);
+  EXPECT_EQ(without_slots.builds, 1u);
+  EXPECT_EQ(with_slots.builds, 1u);
+}
+
+TEST(NeighborList, BuildIsIndependentOfTheThreadCount) {
+  const BondedCloud c = perturbed_bonded_lattice();
+  const int saved = omp_get_max_threads();
+  NeighborList one, two;
+  omp_set_num_threads(1);
+  NeighborListBuilder().build(c.state, c.radius_m, one, &c.bonds);
+  omp_set_num_threads(2);
+  NeighborListBuilder().build(c.state, c.radius_m, two, &c.bonds);
+  omp_set_num_threads(saved);
+  expect_equal_lists(one, two);
 }
 
 }  // namespace
