@@ -23,9 +23,11 @@ void NeighborListBuilder::prepare_grid(const ParticleState& s, double radius_m) 
   cell_m_ = radius_m;
   inv_cell_ = 1.0 / radius_m;
 
+  // About one bucket per two particles (a cell of the list radius holds about three
+  // in a solid): collisions only add candidates.
   std::uint64_t buckets = 1;
   bucket_shift_ = 64;
-  while (buckets < n) {
+  while (2 * buckets < n) {
     buckets <<= 1;
     --bucket_shift_;
   }

@@ -6,7 +6,7 @@
 // out when the slots are given: the force pass evaluates those pairs from the
 // slots (bond_slots.hpp), so an intact solid has an almost empty contact list.
 //
-// Cells are hashed into a table of about N buckets, so memory stays O(N) however
+// Cells are hashed into a table of about N/2 buckets, so memory stays O(N) however
 // far the debris cloud spreads. The list stays valid while no particle has moved
 // more than skin/2 since the build; the caller keeps that bound (simulation.hpp).
 #pragma once

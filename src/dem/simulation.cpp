@@ -148,9 +148,14 @@ EnergyAudit Simulation::audit() const {
 }
 
 std::string state_checksum(const ParticleState& s) {
-  std::vector<std::size_t> order(s.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  // In id order; storage is usually in id order already, then no permutation is needed
+  // (the benchmark's peak memory would otherwise include it).
+  std::vector<std::uint32_t> order;
+  if (!std::is_sorted(s.id.begin(), s.id.end())) {
+    order.resize(s.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
+  }
   std::uint64_t h = 0xcbf29ce484222325ull;
   auto mix = [&h](double v) {
     unsigned char bytes[sizeof(double)];
@@ -160,7 +165,8 @@ std::string state_checksum(const ParticleState& s) {
       h *= 0x100000001b3ull;
     }
   };
-  for (std::size_t i : order) {
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const std::size_t i = order.empty() ? k : order[k];
     mix(s.x_m[i]);
     mix(s.y_m[i]);
     mix(s.z_m[i]);
