@@ -114,6 +114,12 @@ void BM_HookeTension(benchmark::State& state) {
 }
 BENCHMARK(BM_HookeTension);
 
+// The scene sizes, and wall-clock timing: with OpenMP the main thread's CPU time
+// alone would undercount.
+void on_scene_sizes(benchmark::internal::Benchmark* b) {
+  b->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond)->UseRealTime()->MeasureProcessCPUTime();
+}
+
 // ---------------------------------------------------------------------------
 // Kernels on the bench scene (items = particles). The scene is at t = 0: the
 // projectile has not reached the plate, no bond is stretched to failure, so
@@ -137,12 +143,7 @@ void BM_ForcePass(benchmark::State& state) {
   set_particles_processed(state, particles.size());
   add_scene_counters(state, particles.size(), contacts);
 }
-BENCHMARK(BM_ForcePass)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+BENCHMARK(BM_ForcePass)->Apply(on_scene_sizes);
 
 // The reference pass the tests compare against: repulsion over the full list
 // (bonded pairs included, built without slots), then tension over the intact bonds.
@@ -164,12 +165,7 @@ void BM_ForcePassReference(benchmark::State& state) {
   set_particles_processed(state, particles.size());
   add_scene_counters(state, particles.size(), all_pairs);
 }
-BENCHMARK(BM_ForcePassReference)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+BENCHMARK(BM_ForcePassReference)->Apply(on_scene_sizes);
 
 // A neighbour-list rebuild leaving out slot partners, with the builder and list
 // reused between builds as the simulation reuses them.
@@ -187,12 +183,7 @@ void BM_NeighborBuild(benchmark::State& state) {
   set_particles_processed(state, particles.size());
   add_scene_counters(state, particles.size(), contacts);
 }
-BENCHMARK(BM_NeighborBuild)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+BENCHMARK(BM_NeighborBuild)->Apply(on_scene_sizes);
 
 // One full step of the time loop (kicks, drift, displacement check, neighbour
 // rebuilds when due, force pass) without energy measurement. The simulation starts
@@ -211,12 +202,7 @@ void BM_Step(benchmark::State& state) {
   add_scene_counters(state, n, sim.neighbors());
   state.counters["list_builds"] = static_cast<double>(sim.neighbor_builds() - builds_before);
 }
-BENCHMARK(BM_Step)
-    ->Arg(10000)
-    ->Arg(100000)
-    ->Unit(benchmark::kMicrosecond)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Step)->Apply(on_scene_sizes);
 
 // ---------------------------------------------------------------------------
 // Spatial ordering (items = points): morton_order of 100,000 random points at

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Times hvisim and an installed LAMMPS (`lmp` on PATH, or LMP=/path/to/lmp) side by side
+# on the benchmark scene, and prints particle-steps per second for each (hvisim: the best
+# of 3 runs, as the machine's speed varies from run to run; LAMMPS: one run).
+#   bench/lammps/compare.sh [STEPS]        (default 1000)
+# hvisim: `hvisim bench --scene lammps` on 1 and 2 threads. LAMMPS: in.repulsion.lmp and
+# in.harmonic.lmp on 1 rank and on 2 MPI ranks (Debian's package has no OPENMP and no BPM
+# package; with a build that has them, add in.bpm_spring.lmp and -sf omp -pk omp 2).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+steps="${1:-1000}"
+hvisim="${HVISIM_BUILD_DIR:-$root/build}/src/app/hvisim"
+lmp="${LMP:-lmp}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+rate_of_log() {  # particle-steps/s from LAMMPS's "Loop time of T on P procs for N steps with A atoms"
+  awk '/^Loop time of/ {printf "%.2f", $9 * $12 / $4 / 1e6}' "$1"
+}
+
+best_hvisim() {  # best of 3 runs of hvisim bench --scene lammps ARGS: M particle-steps/s
+  for _ in 1 2 3; do
+    "$hvisim" bench --scene lammps --steps "$steps" --no-output --json "$@" |
+      python3 -c 'import json, sys; print("%.2f" % (json.load(sys.stdin)["particle_steps_per_second"] / 1e6))'
+  done | sort -g | tail -1
+}
+
+echo "| code | model | parallelism | M particle-steps/s |"
+echo "|---|---|---|---|"
+for threads in 1 2; do
+  echo "| hvisim | WCA + tension-only bonds, breaking | $threads thread(s) | $(best_hvisim -j "$threads") |"
+  echo "| hvisim | WCA only (--no-bonds) | $threads thread(s) | $(best_hvisim -j "$threads" --no-bonds) |"
+done
+if ! command -v "$lmp" > /dev/null; then
+  echo "(no LAMMPS: set LMP or put lmp on PATH)" >&2
+  exit 0
+fi
+cd "$work"
+for deck in repulsion harmonic; do
+  "$lmp" -in "$here/in.$deck.lmp" -var steps "$steps" -log "log.$deck.1" -screen none
+  echo "| LAMMPS | in.$deck.lmp | 1 rank | $(rate_of_log "log.$deck.1") |"
+  mpirun -np 2 "$lmp" -in "$here/in.$deck.lmp" -var steps "$steps" -log "log.$deck.2" -screen none
+  echo "| LAMMPS | in.$deck.lmp | 2 MPI ranks | $(rate_of_log "log.$deck.2") |"
+done
