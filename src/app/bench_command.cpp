@@ -1,8 +1,10 @@
 // hvisim bench: the fixed impact scene, timed. Prints a table, or JSON with --json.
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "app/run_session.hpp"
 
 #include "bench/bench_run.hpp"
+#include "core/process_memory.hpp"
 #include "io/snapshot_writer.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +12,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <system_error>
 
 namespace hvisim {
@@ -85,12 +88,27 @@ int bench_command(const BenchCommandOptions& options) {
   o.steps = options.steps;
   o.bonds = options.bonds;
   if (options.threads > 0) omp_set_num_threads(options.threads);
+  const std::size_t particles = options.particles ? options.particles : kReferenceParticles;
+  const double needed_bytes = kBenchBytesPerParticleBudget * static_cast<double>(particles);
+  const std::size_t available = available_memory_bytes();
+  if (available > 0 && needed_bytes > static_cast<double>(available)) {
+    fmt::print(stderr,
+               "hvisim bench: --particles {} needs about {:.1f} GB ({:.0f} bytes per particle), but only "
+               "{:.1f} GB of memory is available\n",
+               particles, needed_bytes / 1e9, kBenchBytesPerParticleBudget,
+               static_cast<double>(available) / 1e9);
+    return kExitBadInput;
+  }
+  std::optional<Progress> progress;
   if (!options.json)
-    o.progress = [](std::int64_t done, std::int64_t total) {
-      fmt::print(stderr, "\rstep {} / {}", done, total);
-      if (done == total) fmt::print(stderr, "\n");
+    o.progress = [&](std::int64_t done, double time_s) {
+      if (!progress)
+        progress.emplace(o.steps, time_s * static_cast<double>(o.steps) / static_cast<double>(done), false);
+      if (done < o.steps)
+        progress->update(done, time_s);
+      else
+        progress->finish(done, time_s);
     };
-
   // The output phase writes one snapshot into a temporary folder, removed afterwards.
   const std::filesystem::path out_dir =
       std::filesystem::temp_directory_path() / fmt::format("hvisim-bench-{}", ::getpid());

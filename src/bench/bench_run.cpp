@@ -40,7 +40,7 @@ BenchResult run_bench(const BenchOptions& o) {
   const Clock::time_point stepping_start = Clock::now();
   for (std::int64_t step = 1; step <= o.steps; ++step) {
     sim.step(step == o.steps);
-    if (o.progress && step % 200 == 0) o.progress(step, o.steps);
+    if (o.progress && (step % 10 == 0 || step == o.steps)) o.progress(step, sim.time_s());
   }
   r.stepping_s = seconds_since(stepping_start);
   r.particle_steps_per_second =

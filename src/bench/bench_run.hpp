@@ -19,8 +19,8 @@ struct BenchOptions {
   bool bonds = true;  // false: repulsion only
   // Called once after the last step and timed as the output phase (e.g. one snapshot); may be empty.
   std::function<void(const Simulation&)> write_output;
-  // Called every few hundred steps with (steps done, steps); may be empty.
-  std::function<void(std::int64_t, std::int64_t)> progress;
+  // Called every 10 steps with (steps done, simulated time since the start); may be empty.
+  std::function<void(std::int64_t, double)> progress;
 };
 
 struct BenchResult {
@@ -47,5 +47,8 @@ struct BenchResult {
 };
 
 BenchResult run_bench(const BenchOptions& options);
+
+// Bytes per particle to budget for a bench run (engine arrays, set-up, allocator slack).
+inline constexpr double kBenchBytesPerParticleBudget = 250;
 
 }  // namespace hvisim

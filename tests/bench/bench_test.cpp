@@ -237,5 +237,13 @@ TEST(BenchCli, UnknownSceneIsBadInput) {
   EXPECT_EQ(run_hvisim("bench --steps 0").exit_code, 2);       // not a positive number
 }
 
+TEST(BenchCli, AScenePastTheAvailableMemoryIsRefusedBeforeBuilding) {
+  // 4e9 particles at ~250 B each is 1 TB: refused at once with the figures, exit code 2.
+  const CliRun r = run_hvisim("bench --particles 4000000000 --steps 1");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("needs about"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("GB of memory is available"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace hvisim
