@@ -43,7 +43,12 @@ struct BenchCommandOptions {
   bool bonds = true;   // false: repulsion only
 };
 
+struct MaterialsOptions {
+  bool json = false;
+};
+
 int run_command(const RunOptions& options);
+int materials_command(const MaterialsOptions& options);
 int bench_command(const BenchCommandOptions& options);
 int check_command(const CheckOptions& options);
 

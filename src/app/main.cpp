@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
       "--no-figures", [&](std::int64_t) { analyze.figures = false; }, "Skip the pictures");
   analyze_cmd->add_flag("-q,--quiet", analyze.quiet, "Print nothing but errors");
 
+  MaterialsOptions materials;
+  CLI::App* materials_cmd =
+      app.add_subcommand("materials", "List the built-in materials: properties, units and sources");
+  materials_cmd->add_flag("--json", materials.json, "Print JSON instead of a table");
+
   BenchCommandOptions bench;
   CLI::App* bench_cmd = app.add_subcommand(
       "bench", "Time the fixed impact scene: particle-steps per second, phases, bytes per particle");
@@ -92,6 +97,7 @@ int main(int argc, char** argv) {
   if (*run_cmd) return run_command(run);
   if (*check_cmd) return check_command(check);
   if (*bench_cmd) return bench_command(bench);
+  if (*materials_cmd) return materials_command(materials);
   analyze.time_s = analyze_time_s;
   if (*analyze_cmd) return analyze_command(analyze);
   return kExitBadInput;

@@ -49,6 +49,25 @@ TEST(Cli, CheckDescribesTheRunAsJson) {
     EXPECT_TRUE(d["materials"][0].contains(key)) << key;
 }
 
+TEST(Cli, MaterialsListsEveryBuiltInMaterialWithUnitsAndSources) {
+  Result r = run_hvisim("materials --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json list = nlohmann::json::parse(r.output);
+  ASSERT_EQ(list.size(), 5u);
+  EXPECT_EQ(list[0]["name"], "Al6061-T6");
+  EXPECT_NEAR(list[0]["density_kg_per_m3"].get<double>(), 2703.0, 1e-9);
+  EXPECT_NEAR(list[0]["bulk_modulus_Pa"].get<double>(), 2703.0 * 5240.0 * 5240.0, 1.0);
+  for (const auto& m : list) {
+    EXPECT_FALSE(m["sources"].get<std::string>().empty()) << m["name"];
+    EXPECT_GT(m["yield_strength_Pa"].get<double>(), 1e7) << m["name"];
+  }
+  EXPECT_TRUE(list[3]["hugoniot_slope_s"].is_null());  // Al2017-T4: no Hugoniot fit known
+  r = run_hvisim("materials");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const char* text : {"Al2017-T4", "kg/m3", "GPa", "docs/materials.md"})
+    EXPECT_NE(r.output.find(text), std::string::npos) << text;
+}
+
 TEST(Cli, BadScenarioExitsWithTwoNamesTheProblemAndStartsNothing) {
   const fs::path dir = fresh_dir("bad");
   std::string text = kTinyScenario;
