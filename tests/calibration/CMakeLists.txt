@@ -1,0 +1,1 @@
+hvisim_add_gtest(calibration_tests SOURCES lattice_elasticity_test.cpp LIBS hvisim_calibration)
