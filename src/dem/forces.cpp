@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <experimental/simd>
 #include <limits>
 
 namespace hvisim {
 namespace {
+
+namespace stdx = std::experimental;
 
 using Clock = std::chrono::steady_clock;
 double seconds_between(Clock::time_point a, Clock::time_point b) {
@@ -36,57 +39,60 @@ struct SlotSums {
 template <bool kMeasure>
 inline SlotSums slot_forces(const double* x, const double* y, const double* z, std::size_t i,
                             const std::uint32_t* partner, unsigned intact, const SlotConstants& c) {
-  constexpr int kSlots = kMaxBondsPerParticle;
-  static constexpr std::uint32_t kSlotBit[kSlots] = {1u,  2u,   4u,   8u,   16u,   32u,
-                                                     64u, 128u, 256u, 512u, 1024u, 2048u};
+  // Three groups of four slots in 4-lane vectors (std::experimental::simd): lane l of
+  // group g is slot 4g + l. Each lane adds its groups in order and the lanes are
+  // added as (0 + 1) + (2 + 3): a fixed order, so the sums are deterministic.
+  using V = stdx::fixed_size_simd<double, 4>;
+  constexpr int kGroups = kMaxBondsPerParticle / 4;
   const double xi = x[i], yi = y[i], zi = z[i];
-  double dxs[kSlots], dys[kSlots], dzs[kSlots];
-  double f_over_r[kSlots], pair_J[kSlots], bond_J[kSlots], r2s[kSlots];
-  double breaks_now[kSlots];
-  for (int s = 0; s < kSlots; ++s) {
-    const std::uint32_t p = partner[s];
-    const bool present = p != kNoBond;
-    // Signed 32-bit indices are what vector gathers take. An empty slot reads
-    // particle 0 (kNoBond + 1 wraps to 0) and is moved out of reach. Arithmetic,
-    // not a select: the compiler would turn a select into a branch around the loads.
-    const auto j = static_cast<std::int32_t>(p + static_cast<std::uint32_t>(!present));
-    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-    dxs[s] = dx;
-    dys[s] = dy;
-    dzs[s] = dz;
-    const double r2 = dx * dx + dy * dy + dz * dz + (present ? 0.0 : 4.0 * c.r0_sq);
-    const bool compressed = r2 < c.r0_sq;
-    const bool is_bonded = (intact & kSlotBit[s]) != 0;
-    const bool breaks = is_bonded & (r2 > c.fail_sq);
-    const bool pulls = is_bonded & !compressed & !breaks;
-    // LJ branch (interactions.hpp: lj_repulsion), inlined for the vectoriser.
-    const double inv_r2 = 1.0 / r2;
-    const double s2 = c.sigma_sq * inv_r2;
-    const double s6 = s2 * s2 * s2;
-    const double f_lj = 24.0 * c.eps * s6 * (2.0 * s6 - 1.0) * inv_r2;
-    // Hooke branch (interactions.hpp: hooke_tension).
-    const double r = std::sqrt(r2);
-    const double stretch = r - c.r0;
-    const double f_bond = c.k * (c.r0 * r * inv_r2 - 1.0);             // -k (r - r0) / r, with 1/r = r / r^2
-    f_over_r[s] = (compressed ? f_lj : 0.0) + (pulls ? f_bond : 0.0);  // at most one of the two
-    breaks_now[s] = breaks ? 1.0 : 0.0;
+  V fx = 0.0, fy = 0.0, fz = 0.0, pair_J = 0.0, bond_J = 0.0, min_r2 = kInfinity;
+  unsigned breaking = 0;
+  for (int g = 0; g < kGroups; ++g) {
+    const std::uint32_t* p = partner + 4 * g;
+    // An empty slot reads particle 0 and is moved out of reach below.
+    const auto at = [&](const double* a, double ai, int l) { return ai - a[p[l] == kNoBond ? 0u : p[l]]; };
+    const V dx([&](auto l) { return at(x, xi, l); });
+    const V dy([&](auto l) { return at(y, yi, l); });
+    const V dz([&](auto l) { return at(z, zi, l); });
+    const V far([&](auto l) { return p[l] == kNoBond ? 4.0 * c.r0_sq : 0.0; });
+    const V bonded([&](auto l) { return ((intact >> (4 * g + l)) & 1u) ? 1.0 : 0.0; });
+    const V r2 = dx * dx + dy * dy + dz * dz + far;
+    const auto compressed = r2 < c.r0_sq;
+    const auto breaks = (bonded != 0.0) && (r2 > c.fail_sq);
+    const auto pulls = (bonded != 0.0) && !compressed && !breaks;
+    // LJ branch (interactions.hpp: lj_repulsion) and Hooke branch (hooke_tension).
+    const V inv_r2 = 1.0 / r2;
+    const V s2 = c.sigma_sq * inv_r2;
+    const V s6 = s2 * s2 * s2;
+    const V r = stdx::sqrt(r2);
+    V f = 0.0;
+    where(compressed, f) = 24.0 * c.eps * s6 * (2.0 * s6 - 1.0) * inv_r2;
+    where(pulls, f) = c.k * (c.r0 * r * inv_r2 - 1.0);  // -k (r - r0) / r, with 1/r = r / r^2
+    fx += f * dx;
+    fy += f * dy;
+    fz += f * dz;
+    for (int l = 0; l < 4; ++l) breaking |= static_cast<unsigned>(breaks[l]) << (4 * g + l);
     if constexpr (kMeasure) {
-      pair_J[s] = compressed ? 0.5 * (4.0 * c.eps * s6 * (s6 - 1.0) + c.eps) : 0.0;
-      bond_J[s] = pulls ? 0.25 * c.k * stretch * stretch : 0.0;
-      r2s[s] = compressed ? r2 : kInfinity;
+      const V stretch = r - c.r0;
+      V e_pair = 0.0, e_bond = 0.0, close = kInfinity;
+      where(compressed, e_pair) = 0.5 * (4.0 * c.eps * s6 * (s6 - 1.0) + c.eps);
+      where(pulls, e_bond) = 0.25 * c.k * stretch * stretch;
+      where(compressed, close) = r2;
+      pair_J += e_pair;
+      bond_J += e_bond;
+      min_r2 = stdx::min(min_r2, close);
     }
   }
+  const auto lanes = [](const V& v) { return (v[0] + v[1]) + (v[2] + v[3]); };
   SlotSums sum;
-  for (int s = 0; s < kSlots; ++s) {
-    sum.fx += f_over_r[s] * dxs[s];
-    sum.fy += f_over_r[s] * dys[s];
-    sum.fz += f_over_r[s] * dzs[s];
-    sum.breaking |= static_cast<unsigned>(breaks_now[s] != 0.0) << s;
-    if constexpr (kMeasure) {
-      sum.pair_J += pair_J[s];
-      sum.bond_J += bond_J[s];
-      sum.min_r2 = std::min(sum.min_r2, r2s[s]);
-    }
+  sum.fx = lanes(fx);
+  sum.fy = lanes(fy);
+  sum.fz = lanes(fz);
+  sum.breaking = breaking;
+  if constexpr (kMeasure) {
+    sum.pair_J = lanes(pair_J);
+    sum.bond_J = lanes(bond_J);
+    sum.min_r2 = std::min(std::min(min_r2[0], min_r2[1]), std::min(min_r2[2], min_r2[3]));
   }
   return sum;
 }
