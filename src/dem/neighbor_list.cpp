@@ -1,10 +1,13 @@
 #include "dem/neighbor_list.hpp"
 
 #include <algorithm>
+#include <experimental/simd>
 #include <stdexcept>
 
 namespace hvisim {
 namespace {
+
+namespace stdx = std::experimental;
 
 bool is_slot_partner(const BondSlots* slots, std::size_t i, std::uint32_t j) {
   if (!slots) return false;
@@ -137,28 +140,27 @@ void NeighborListBuilder::append_within(const ParticleState& s, std::size_t i, C
     const double dx = xi - near.x[k], dy = yi - near.y[k], dz = zi - near.z[k];
     near.within[k] = (dx * dx + dy * dy + dz * dz < r2max) ? 1 : 0;
   }
-  const std::size_t first = out.size();
-  out.resize(first + count);
-  std::size_t c = first;
+  // Compact the candidates within reach (except i) into near.kept, without branches.
+  std::size_t c = 0;
   const auto self = static_cast<std::uint32_t>(i);
   for (std::size_t k = 0; k < count; ++k) {
     const std::uint32_t j = near.index[k];
-    out[c] = j;
+    near.kept[c] = j;
     c += static_cast<std::size_t>(near.within[k] & (j != self));
   }
-  out.resize(c);
-  if (!slot_partners) return;
-  // Leave out the bond-slot partners (a branch-free test against the 12 slots).
-  const std::uint32_t* p = slot_partners->of(i);
-  std::size_t kept = first;
-  for (std::size_t k = first; k < c; ++k) {
-    const std::uint32_t j = out[k];
-    bool partner = false;
-    for (int b = 0; b < kMaxBondsPerParticle; ++b) partner |= p[b] == j;
-    out[kept] = j;
-    kept += static_cast<std::size_t>(!partner);
+  if (!slot_partners) {
+    out.insert(out.end(), near.kept.begin(), near.kept.begin() + static_cast<std::ptrdiff_t>(c));
+    return;
   }
-  out.resize(kept);
+  // Leave out the bond-slot partners: one vector compare of j against the 12 slots
+  // (the 4 spare lanes hold i, never a candidate).
+  using Slots = stdx::fixed_size_simd<std::uint32_t, 16>;
+  const std::uint32_t* p = slot_partners->of(i);
+  const Slots partners([&](auto b) { return b < kMaxBondsPerParticle ? p[b] : self; });
+  for (std::size_t k = 0; k < c; ++k) {
+    const std::uint32_t j = near.kept[k];
+    if (stdx::none_of(partners == j)) out.push_back(j);
+  }
 }
 
 std::size_t NeighborListBuilder::bytes() const {

@@ -81,7 +81,9 @@ class NeighborListBuilder {
     std::vector<std::uint32_t> index;
     std::vector<double> x, y, z;
     std::vector<std::uint8_t> within;
+    std::vector<std::uint32_t> kept;  // scratch of append_within
     void resize(std::size_t n) {
+      kept.resize(n);
       index.resize(n);
       x.resize(n);
       y.resize(n);
