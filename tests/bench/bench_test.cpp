@@ -164,10 +164,11 @@ TEST(ProcessMemory, ResidentAndPeakGrowWhenFiftyMegabytesAreTouched) {
   volatile char keep = block[kBytes - 1];
   (void)keep;
   block.reset();
-  // After freeing (a large block goes back to the kernel) a reset of the peak brings it
-  // down to the current size, where the kernel allows it.
+  // A reset of the peak brings it down to the current resident size, where the kernel
+  // allows it. (Whether the freed block has left the process depends on the allocator:
+  // AddressSanitizer keeps freed memory in quarantine.)
   if (reset_peak_resident()) {
-    EXPECT_LT(peak_resident_bytes(), peak - (20u << 20));
+    EXPECT_LE(peak_resident_bytes(), resident_bytes() + (4u << 20));
   }
   EXPECT_GE(peak_resident_bytes(), resident_bytes() / 2);  // both read sensibly after a reset
 }
