@@ -154,7 +154,8 @@ std::string state_checksum(const ParticleState& s) {
   if (!std::is_sorted(s.id.begin(), s.id.end())) {
     order.resize(s.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
   }
   std::uint64_t h = 0xcbf29ce484222325ull;
   auto mix = [&h](double v) {
