@@ -4,6 +4,7 @@
 #include "app/analysis_output.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -44,8 +45,11 @@ io::SnapshotFrame frame_of(const io::Snapshot& s, const std::vector<double>& mas
 }
 
 // A bumper with a 1 mm hole and a projectile clump that moves through it: 3 snapshots.
+// Each test gets its own folder (ctest runs tests of this file in parallel).
 fs::path write_synthetic_run() {
-  const fs::path dir = fs::temp_directory_path() / "hvisim_analysis_run_test";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("hvisim_analysis_run_test_" + std::string(test->name()) +
+                                                    "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   io::Snapshot base;
