@@ -53,7 +53,6 @@ BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles, b
           ? 1.0
           : std::cbrt(static_cast<double>(target_particles) / static_cast<double>(kReferenceParticles));
   BenchScene b;
-  b.kind = kind;
   InteractionTable& t = b.table;
   t.material_count = 1;
   if (kind == BenchSceneKind::lammps) {

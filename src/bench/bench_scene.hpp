@@ -25,7 +25,6 @@ enum class BenchSceneKind { aluminium, lammps };
 inline constexpr std::size_t kReferenceParticles = 220948;
 
 struct BenchScene {
-  BenchSceneKind kind = BenchSceneKind::aluminium;
   std::string name;         // "aluminium" or "lammps"
   std::string description;  // one line: sizes and speed, in the scene's units
   PlacedParticles particles;
