@@ -250,6 +250,10 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
   const double* y = s.y_m.data();
   const double* z = s.z_m.data();
   const bool lennard_jones = table.lennard_jones();
+  // Ductile bonds read their partners' velocities (slot_forces_general): the closing
+  // half kick then waits until every particle's forces are done, so that each reads
+  // v(t + dt/2) whatever chunk or thread got there first.
+  const bool kick_after_pass = table.any_ductile() && half_dt_s > 0;
   std::uint64_t cleared = 0;
   double slot_s = 0, contact_s = 0, finish_s = 0;
 
@@ -366,7 +370,7 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
       s.fx_N[i] = fx[l];
       s.fy_N[i] = fy[l];
       s.fz_N[i] = fz[l];
-      if (half_dt_s > 0 && !s.fixed[i]) {
+      if (half_dt_s > 0 && !s.fixed[i] && !kick_after_pass) {
         const double h = half_dt_s / m;
         s.vx_m_per_s[i] += h * fx[l];
         s.vy_m_per_s[i] += h * fy[l];
@@ -383,6 +387,18 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
       energies->min_pair_distance_m[chunk] = std::sqrt(min_r2);
       energies->closest_particle[chunk] = closest;
     }
+  }
+  if (kick_after_pass) {
+    const Clock::time_point t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.fixed[i] || (asleep && asleep[i])) continue;
+      const double h = half_dt_s / table.mass_kg[static_cast<std::size_t>(s.material[i])];
+      s.vx_m_per_s[i] += h * s.fx_N[i];
+      s.vy_m_per_s[i] += h * s.fy_N[i];
+      s.vz_m_per_s[i] += h * s.fz_N[i];
+    }
+    finish_s += seconds_between(t0, Clock::now());
   }
   return {cleared, slot_s, contact_s, finish_s};
 }

@@ -115,6 +115,9 @@ TEST(DuctileBond, ImpactConservesEnergyWithThePlasticHeatAndIsThreadIndependent)
   EXPECT_GT(heat_fraction, 1e-3);  // plastic flow happened and is in the audit
   EXPECT_EQ(checksum, checksum2);
   EXPECT_EQ(broken, broken2);
+  // The heat reads the partners' velocities: bit for bit too, so every particle read
+  // them before any closing kick (forces.cpp).
+  EXPECT_EQ(heat_fraction, heat_fraction2);
 }
 
 }  // namespace
