@@ -5,7 +5,10 @@
 // A bond i-j appears in both particles' slots, so each particle computes its own
 // bond forces without writing to its partner (no atomics, any thread count gives
 // the same bits). Slots are ordered by the partner's id and filled from the front
-// (an empty slot is followed only by empty slots).
+// (an empty slot is followed only by empty slots), with one exception: a rank of a
+// distributed run empties the slot of a broken bond whose partner lies beyond its
+// halo (too far to touch before the next rebuild; parallel/distributed_simulation.hpp),
+// so there empty slots may sit between full ones. The force pass allows for both.
 //
 // A broken bond keeps its partner in the slot for good: the force pass evaluates
 // the pair's repulsion from the slot (a slot partner, bonded or not, is a
@@ -25,6 +28,15 @@ namespace hvisim {
 inline constexpr int kMaxBondsPerParticle = 12;  // nearest neighbours in FCC and HCP
 inline constexpr std::uint32_t kNoBond = 0xffffffffu;
 inline constexpr std::uint16_t kAllSlotsIntact = (1u << kMaxBondsPerParticle) - 1;
+
+// True if any of the kMaxBondsPerParticle slots at `partner` holds a partner (the
+// first one almost always does: a test of one slot in the common case).
+inline bool has_slot_partners(const std::uint32_t* partner) {
+  if (partner[0] != kNoBond) return true;
+  for (int s = 1; s < kMaxBondsPerParticle; ++s)
+    if (partner[s] != kNoBond) return true;
+  return false;
+}
 
 struct BondSlots {
   std::vector<std::uint32_t> partner;      // size = particles * kMaxBondsPerParticle
@@ -59,6 +71,7 @@ struct BondSlots {
     intact_mask[i] = static_cast<std::uint16_t>(intact_mask[i] | (1u << s));
   }
   bool intact(std::size_t i, int s) const { return (intact_mask[i] >> s) & 1u; }
+  bool has_partners(std::size_t i) const { return has_slot_partners(of(i)); }
   int intact_count(std::size_t i) const { return std::popcount(intact_mask[i]); }
 };
 

@@ -122,8 +122,9 @@ SlotSums slot_forces_general(const double* x, const double* y, const double* z, 
   const double r0 = t.r0_m, r0_sq = r0 * r0, k = t.stiffness_N_per_m[mi];
   const double yield_m = ductile ? t.yield_stretch_m[mi] : 0.0, hardening = ductile ? t.hardening[mi] : 0.0;
   SlotSums sum;
-  for (int slot = 0; slot < kMaxBondsPerParticle && partner[slot] != kNoBond; ++slot) {
+  for (int slot = 0; slot < kMaxBondsPerParticle; ++slot) {
     const std::uint32_t j = partner[slot];
+    if (j == kNoBond) continue;
     const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
     const double r2 = dx * dx + dy * dy + dz * dz;
     ForceAndEnergy fe{0.0, 0.0};
@@ -281,12 +282,11 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
                             table.stiffness_N_per_m[mi],
                             table.epsilon(s.material[i], s.material[i]),
                             sigma_sq};
-      // Slots fill from the front (bond_slots.hpp): an empty first slot means no partners.
       // The papers' model (LJ 12-6, brittle bond) takes the vectorised path.
       const std::uint32_t* partner = bonds.of(i);
       const bool papers_model = lennard_jones && !table.is_ductile(s.material[i]);
       SlotSums sum;
-      if (partner[0] != kNoBond)
+      if (has_slot_partners(partner))
         sum = papers_model ? slot_forces<kMeasure>(x, y, z, i, partner, bonds.intact_mask[i], c)
                            : slot_forces_general<kMeasure>(x, y, z, s, 2.0 * half_dt_s, i, bonds, table,
                                                            s.material[i], c.fail_sq);

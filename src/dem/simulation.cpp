@@ -1,6 +1,7 @@
 #include "dem/simulation.hpp"
 
 #include "dem/deterministic_sum.hpp"
+#include "dem/verlet_drift.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -84,37 +85,18 @@ void Simulation::run_force_pass(double half_dt_s, bool measure) {
 }
 
 void Simulation::step(bool measure) {
-  const std::size_t n = state_.size();
-  const double half_dt = 0.5 * dt_s_;
-  const double dt = dt_s_;
-  ParticleState& s = state_;
   const Clock::time_point t = Clock::now();
   // Opening half kick and drift; the fastest speed bounds how far any particle moved.
-  double max_v2 = 0;
-  const std::uint8_t* asleep = asleep_.empty() ? nullptr : asleep_.data();
-#pragma omp parallel for schedule(static) reduction(max : max_v2)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (s.fixed[i] || (asleep && asleep[i])) continue;
-    const double c = half_dt * inverse_mass_[static_cast<std::size_t>(s.material[i])];
-    const double vx = s.vx_m_per_s[i] + c * s.fx_N[i];
-    const double vy = s.vy_m_per_s[i] + c * s.fy_N[i];
-    const double vz = s.vz_m_per_s[i] + c * s.fz_N[i];
-    s.vx_m_per_s[i] = vx;
-    s.vy_m_per_s[i] = vy;
-    s.vz_m_per_s[i] = vz;
-    s.x_m[i] += dt * vx;
-    s.y_m[i] += dt * vy;
-    s.z_m[i] += dt * vz;
-    max_v2 = std::max(max_v2, vx * vx + vy * vy + vz * vz);
-  }
+  const double max_v2 =
+      open_kick_and_drift(state_, inverse_mass_, asleep_.empty() ? nullptr : asleep_.data(), dt_s_);
   // No particle has moved farther than the sum over steps of dt * max |v| since the
   // last build: rebuild once that bound passes skin/2 (it needs no reference positions).
-  displacement_bound_m_ += dt * std::sqrt(max_v2);
+  displacement_bound_m_ += dt_s_ * std::sqrt(max_v2);
   const bool woke = !sleeping_bodies_.empty() && wake_reached_bodies();
   const bool moved = displacement_bound_m_ > 0.5 * skin_m_ || woke;
   phase_times_.integration_s += seconds_since(t);
   if (moved) rebuild_neighbors();
-  run_force_pass(half_dt, measure);  // forces, bond failure, closing half kick
+  run_force_pass(0.5 * dt_s_, measure);  // forces, bond failure, closing half kick
   ++steps_;
   time_s_ = static_cast<double>(steps_) * dt_s_;
   if (measure) measured_time_s_ = time_s_;

@@ -1,0 +1,193 @@
+#include "parallel/communicator.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#ifdef HVISIM_HAS_MPI
+#include <mpi.h>
+#endif
+
+namespace hvisim::parallel {
+
+#ifdef HVISIM_HAS_MPI
+
+namespace {
+
+bool g_initialised_here = false;
+
+void check(int code, const char* what) {
+  if (code == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(code, text, &length);
+  throw std::runtime_error(std::string(what) + ": " + std::string(text, static_cast<std::size_t>(length)));
+}
+
+int as_count(std::size_t bytes) {
+  if (bytes > 0x7fffffffu) throw std::length_error("MPI message above 2 GiB from one rank to another");
+  return static_cast<int>(bytes);
+}
+
+}  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  if (active()) return;
+  int provided = 0;
+  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  g_initialised_here = true;
+  // Errors come back as codes (and then exceptions) instead of aborting inside MPI.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+}
+
+MpiSession::~MpiSession() {
+  int finalised = 0;
+  MPI_Finalized(&finalised);
+  if (g_initialised_here && !finalised) MPI_Finalize();
+}
+
+bool MpiSession::active() {
+  int initialised = 0, finalised = 0;
+  MPI_Initialized(&initialised);
+  MPI_Finalized(&finalised);
+  return initialised && !finalised;
+}
+
+Communicator Communicator::world() {
+  if (!MpiSession::active()) return self();
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return Communicator(true, rank, size);
+}
+
+double Communicator::max(double value) const {
+  if (!world_) return value;
+  double out = 0;
+  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+double Communicator::min(double value) const {
+  if (!world_) return value;
+  double out = 0;
+  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+std::uint64_t Communicator::sum(std::uint64_t value) const {
+  if (!world_) return value;
+  std::uint64_t out = 0;
+  check(MPI_Allreduce(&value, &out, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+std::int64_t Communicator::sum(std::int64_t value) const {
+  if (!world_) return value;
+  std::int64_t out = 0;
+  check(MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+double Communicator::sum(double value) const {
+  if (!world_) return value;
+  double out = 0;
+  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+bool Communicator::any(bool value) const {
+  if (!world_) return value;
+  int in = value ? 1 : 0, out = 0;
+  check(MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out != 0;
+}
+
+RankBuffers Communicator::exchange(RankBuffers to_rank) const {
+  if (to_rank.size() != static_cast<std::size_t>(size_))
+    throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");
+  if (!world_) return to_rank;
+  const auto ranks = static_cast<std::size_t>(size_);
+  std::vector<int> send_counts(ranks), recv_counts(ranks), send_offsets(ranks), recv_offsets(ranks);
+  std::vector<std::byte> send;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    send_counts[r] = as_count(to_rank[r].size());
+    send_offsets[r] = as_count(send.size());
+    send.insert(send.end(), to_rank[r].begin(), to_rank[r].end());
+  }
+  check(MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
+        "MPI_Alltoall");
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < ranks; ++r) {
+    recv_offsets[r] = as_count(total);
+    total += static_cast<std::size_t>(recv_counts[r]);
+  }
+  std::vector<std::byte> received(total);
+  check(MPI_Alltoallv(send.data(), send_counts.data(), send_offsets.data(), MPI_BYTE, received.data(),
+                      recv_counts.data(), recv_offsets.data(), MPI_BYTE, MPI_COMM_WORLD),
+        "MPI_Alltoallv");
+  RankBuffers from_rank(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const auto* first = received.data() + recv_offsets[r];
+    from_rank[r].assign(first, first + recv_counts[r]);
+  }
+  return from_rank;
+}
+
+RankBuffers Communicator::gather(std::vector<std::byte> bytes, int root) const {
+  if (!world_) return RankBuffers{std::move(bytes)};
+  const int count = as_count(bytes.size());
+  std::vector<int> counts(rank_ == root ? static_cast<std::size_t>(size_) : 0);
+  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, root, MPI_COMM_WORLD), "MPI_Gather");
+  std::vector<int> offsets(counts.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    offsets[r] = as_count(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  std::vector<std::byte> all(total);
+  check(MPI_Gatherv(bytes.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, root,
+                    MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  RankBuffers from_rank(counts.size());
+  for (std::size_t r = 0; r < counts.size(); ++r)
+    from_rank[r].assign(all.data() + offsets[r], all.data() + offsets[r] + counts[r]);
+  return from_rank;
+}
+
+std::vector<std::byte> Communicator::broadcast(std::vector<std::byte> bytes, int root) const {
+  if (!world_) return bytes;
+  std::uint64_t size = bytes.size();
+  check(MPI_Bcast(&size, 1, MPI_UINT64_T, root, MPI_COMM_WORLD), "MPI_Bcast");
+  bytes.resize(size);
+  check(MPI_Bcast(bytes.data(), as_count(size), MPI_BYTE, root, MPI_COMM_WORLD), "MPI_Bcast");
+  return bytes;
+}
+
+#else  // a single process: every collective is the identity
+
+MpiSession::MpiSession(int&, char**&) {}
+MpiSession::~MpiSession() = default;
+bool MpiSession::active() { return false; }
+Communicator Communicator::world() { return self(); }
+double Communicator::max(double value) const { return value; }
+double Communicator::min(double value) const { return value; }
+std::uint64_t Communicator::sum(std::uint64_t value) const { return value; }
+std::int64_t Communicator::sum(std::int64_t value) const { return value; }
+double Communicator::sum(double value) const { return value; }
+bool Communicator::any(bool value) const { return value; }
+RankBuffers Communicator::exchange(RankBuffers to_rank) const {
+  if (to_rank.size() != 1)
+    throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");
+  return to_rank;
+}
+RankBuffers Communicator::gather(std::vector<std::byte> bytes, int) const {
+  return RankBuffers{std::move(bytes)};
+}
+std::vector<std::byte> Communicator::broadcast(std::vector<std::byte> bytes, int) const { return bytes; }
+
+#endif
+
+Communicator Communicator::self() { return Communicator(false, 0, 1); }
+
+}  // namespace hvisim::parallel

@@ -1,0 +1,300 @@
+#include "parallel/distributed_simulation.hpp"
+
+#include "dem/deterministic_sum.hpp"
+#include "dem/verlet_drift.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+namespace hvisim::parallel {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+GhostRecord ghost_of(const ParticleRecord& r) {
+  GhostRecord g{};
+  g.id = r.id;
+  for (int a = 0; a < 3; ++a) {
+    g.x[a] = r.x[a];
+    g.v[a] = r.v[a];
+  }
+  g.body = r.body;
+  g.material = r.material;
+  g.fixed = r.fixed;
+  return g;
+}
+
+// Position and velocity of a ghost, refreshed every step between rebuilds.
+struct GhostMotion {
+  double x[3], v[3];
+};
+
+}  // namespace
+
+DistributedSimulation::DistributedSimulation(Communicator comm, const ParticleState& whole,
+                                             const BondSlots& whole_bonds, InteractionTable table,
+                                             double dt_s, double skin_fraction)
+    : comm_(comm), table_(std::move(table)), dt_s_(dt_s), skin_m_(skin_fraction * table_.r0_m) {
+  table_.list_cutoff_m = table_.r0_m + skin_m_;
+  double longest_bond_m = 0;
+  for (double r : table_.failure_length_m) longest_bond_m = std::max(longest_bond_m, r);
+  halo_m_ = std::max(table_.list_cutoff_m, longest_bond_m + skin_m_);
+  for (double m : table_.mass_kg) inverse_mass_.push_back(1.0 / m);
+  if (whole_bonds.particles() != whole.size())
+    throw std::invalid_argument(fmt::format("DistributedSimulation: {} particles but bond slots for {}",
+                                            whole.size(), whole_bonds.particles()));
+
+  boxes_ = bisect_domains(whole, comm_.size());
+  BondSlots bonds = whole_bonds;
+  if (table_.any_ductile() && !bonds.plastic()) bonds.enable_plasticity();
+  const std::vector<std::uint64_t> ids = partner_ids_of(whole, bonds);
+  const DomainBox& mine = boxes_[static_cast<std::size_t>(comm_.rank())];
+  std::vector<ParticleRecord> owned;
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    if (mine.contains(whole.x_m[i], whole.y_m[i], whole.z_m[i]))
+      owned.push_back(make_record(whole, bonds, ids, i));
+  lay_out(std::move(owned));
+  // The initial forces and energies, as Simulation's constructor computes them.
+  compute_forces(local_, bonds_, neighbors_, table_, 0.0, &energies_, ghost_.data());
+}
+
+std::vector<ParticleRecord> DistributedSimulation::owned_records() const {
+  std::vector<ParticleRecord> records;
+  records.reserve(owned_);
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    if (!ghost_[i]) records.push_back(make_record(local_, bonds_, partner_id_, i));
+  return records;
+}
+
+void DistributedSimulation::lay_out(std::vector<ParticleRecord> owned) {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  std::sort(owned.begin(), owned.end(),
+            [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; });
+
+  // Ghosts: each owned particle within the halo of another rank's domain is sent there.
+  const double halo2 = halo_m_ * halo_m_;
+  std::vector<std::vector<GhostRecord>> ghosts_out(ranks);
+  std::vector<std::vector<std::uint32_t>> sent_owned(ranks);  // index into `owned`
+  for (std::size_t k = 0; k < owned.size(); ++k)
+    for (std::size_t r = 0; r < ranks; ++r)
+      if (r != me && boxes_[r].distance_squared(owned[k].x[0], owned[k].x[1], owned[k].x[2]) < halo2) {
+        ghosts_out[r].push_back(ghost_of(owned[k]));
+        sent_owned[r].push_back(static_cast<std::uint32_t>(k));
+      }
+  RankBuffers out(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) out[r] = to_bytes(ghosts_out[r]);
+  const RankBuffers in = comm_.exchange(std::move(out));
+  std::vector<std::vector<GhostRecord>> ghosts_in(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) ghosts_in[r] = from_bytes<GhostRecord>(in[r]);
+
+  // Owned and ghost particles together in id order: (id, source rank or -1, index there).
+  struct Entry {
+    std::uint64_t id;
+    int from;  // -1: owned
+    std::uint32_t k;
+  };
+  std::vector<Entry> entries;
+  for (std::size_t k = 0; k < owned.size(); ++k)
+    entries.push_back({owned[k].id, -1, static_cast<std::uint32_t>(k)});
+  for (std::size_t r = 0; r < ranks; ++r)
+    for (std::size_t k = 0; k < ghosts_in[r].size(); ++k)
+      entries.push_back({ghosts_in[r][k].id, static_cast<int>(r), static_cast<std::uint32_t>(k)});
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.id < b.id; });
+
+  const std::size_t n = entries.size();
+  const bool plastic = table_.any_ductile();
+  ParticleState& s = local_;
+  s.resize(n);
+  bonds_.resize(n);
+  if (plastic) bonds_.enable_plasticity();
+  partner_id_.assign(n * kMaxBondsPerParticle, kNoPartnerId);
+  ghost_.assign(n, 0);
+  owned_ = owned.size();
+  std::vector<std::uint32_t> local_of_owned(owned.size());
+  ghosts_received_.assign(ranks, {});
+  for (std::size_t r = 0; r < ranks; ++r) ghosts_received_[r].resize(ghosts_in[r].size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Entry& e = entries[i];
+    if (i > 0 && entries[i - 1].id == e.id)
+      throw std::logic_error(fmt::format("particle {} arrived twice on rank {}", e.id, me));
+    if (e.from >= 0) {
+      const GhostRecord& g = ghosts_in[static_cast<std::size_t>(e.from)][e.k];
+      s.id[i] = g.id;
+      s.x_m[i] = s.x0_m[i] = g.x[0];
+      s.y_m[i] = s.y0_m[i] = g.x[1];
+      s.z_m[i] = s.z0_m[i] = g.x[2];
+      s.vx_m_per_s[i] = g.v[0], s.vy_m_per_s[i] = g.v[1], s.vz_m_per_s[i] = g.v[2];
+      s.body[i] = g.body;
+      s.material[i] = g.material;
+      s.fixed[i] = g.fixed;
+      ghost_[i] = 1;
+      ghosts_received_[static_cast<std::size_t>(e.from)][e.k] = static_cast<std::uint32_t>(i);
+      continue;
+    }
+    const ParticleRecord& r = owned[e.k];
+    local_of_owned[e.k] = static_cast<std::uint32_t>(i);
+    s.id[i] = r.id;
+    s.x_m[i] = r.x[0], s.y_m[i] = r.x[1], s.z_m[i] = r.x[2];
+    s.vx_m_per_s[i] = r.v[0], s.vy_m_per_s[i] = r.v[1], s.vz_m_per_s[i] = r.v[2];
+    s.fx_N[i] = r.f[0], s.fy_N[i] = r.f[1], s.fz_N[i] = r.f[2];
+    s.x0_m[i] = r.x0[0], s.y0_m[i] = r.x0[1], s.z0_m[i] = r.x0[2];
+    s.broken_energy_J[i] = r.broken_energy_J;
+    s.body[i] = r.body;
+    s.material[i] = r.material;
+    s.fixed[i] = r.fixed;
+    bonds_.intact_mask[i] = r.intact_mask;
+    std::copy(r.partner_id, r.partner_id + kMaxBondsPerParticle,
+              partner_id_.begin() + static_cast<std::ptrdiff_t>(i * kMaxBondsPerParticle));
+    if (plastic) {
+      std::copy(r.plastic_m, r.plastic_m + kMaxBondsPerParticle,
+                bonds_.plastic_m.begin() + static_cast<std::ptrdiff_t>(i * kMaxBondsPerParticle));
+      bonds_.plastic_heat_J[i] = r.plastic_heat_J;
+    }
+  }
+  ghosts_sent_.assign(ranks, {});
+  for (std::size_t r = 0; r < ranks; ++r)
+    for (std::uint32_t k : sent_owned[r]) ghosts_sent_[r].push_back(local_of_owned[k]);
+
+  // Bond partners from ids to local indices. A partner beyond the halo can only be
+  // the partner of a broken bond (header): its slot stays empty here.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ghost_[i]) continue;
+    std::uint32_t* slot = bonds_.of(i);
+    for (int b = 0; b < kMaxBondsPerParticle; ++b) {
+      const std::uint64_t id = partner_id_[i * kMaxBondsPerParticle + static_cast<std::size_t>(b)];
+      if (id == kNoPartnerId) continue;
+      const auto it = std::lower_bound(s.id.begin(), s.id.end(), id);
+      if (it != s.id.end() && *it == id) {
+        slot[b] = static_cast<std::uint32_t>(it - s.id.begin());
+      } else if (bonds_.intact(i, b)) {
+        throw std::logic_error(fmt::format("rank {}: the intact bond {}-{} reaches beyond the halo ({} m)",
+                                           me, s.id[i], id, halo_m_));
+      }
+    }
+  }
+  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, ghost_.data());
+  displacement_bound_m_ = 0;
+}
+
+void DistributedSimulation::redistribute() {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  const auto me = static_cast<std::size_t>(comm_.rank());
+  std::vector<ParticleRecord> stay;
+  std::vector<std::vector<ParticleRecord>> leave(ranks);
+  for (ParticleRecord& r : owned_records()) {
+    const auto owner = static_cast<std::size_t>(owner_of(boxes_, r.x[0], r.x[1], r.x[2]));
+    (owner == me ? stay : leave[owner]).push_back(r);
+  }
+  RankBuffers out(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) out[r] = to_bytes(leave[r]);
+  const RankBuffers in = comm_.exchange(std::move(out));
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const std::vector<ParticleRecord> arrived = from_bytes<ParticleRecord>(in[r]);
+    stay.insert(stay.end(), arrived.begin(), arrived.end());
+  }
+  lay_out(std::move(stay));
+  ++redistributions_;
+}
+
+void DistributedSimulation::refresh_ghosts() {
+  const auto ranks = static_cast<std::size_t>(comm_.size());
+  if (ranks == 1) return;
+  const ParticleState& s = local_;
+  RankBuffers out(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    std::vector<GhostMotion> motion;
+    motion.reserve(ghosts_sent_[r].size());
+    for (std::uint32_t i : ghosts_sent_[r])
+      motion.push_back({{s.x_m[i], s.y_m[i], s.z_m[i]}, {s.vx_m_per_s[i], s.vy_m_per_s[i], s.vz_m_per_s[i]}});
+    out[r] = to_bytes(motion);
+  }
+  const RankBuffers in = comm_.exchange(std::move(out));
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const std::vector<GhostMotion> motion = from_bytes<GhostMotion>(in[r]);
+    if (motion.size() != ghosts_received_[r].size())
+      throw std::logic_error(fmt::format("rank {} sent {} ghost updates, {} expected", r, motion.size(),
+                                         ghosts_received_[r].size()));
+    for (std::size_t k = 0; k < motion.size(); ++k) {
+      const std::uint32_t i = ghosts_received_[r][k];
+      local_.x_m[i] = motion[k].x[0], local_.y_m[i] = motion[k].x[1], local_.z_m[i] = motion[k].x[2];
+      local_.vx_m_per_s[i] = motion[k].v[0], local_.vy_m_per_s[i] = motion[k].v[1],
+      local_.vz_m_per_s[i] = motion[k].v[2];
+    }
+  }
+}
+
+void DistributedSimulation::step(bool measure) {
+  const double max_v2 = comm_.max(open_kick_and_drift(local_, inverse_mass_, ghost_.data(), dt_s_));
+  displacement_bound_m_ += dt_s_ * std::sqrt(max_v2);
+  if (displacement_bound_m_ > 0.5 * skin_m_)
+    redistribute();  // resets the bound
+  else
+    refresh_ghosts();
+  const ForcePassStats stats = compute_forces(local_, bonds_, neighbors_, table_, 0.5 * dt_s_,
+                                              measure ? &energies_ : nullptr, ghost_.data());
+  broken_slots_ += comm_.sum(stats.cleared_slots);
+  ++steps_;
+  if (measure) measured_time_s_ = time_s();
+}
+
+EnergyAudit DistributedSimulation::audit() const {
+  const ParticleState& s = local_;
+  const std::size_t n = s.size();
+  auto mass = [&](std::size_t i) { return table_.mass_kg[static_cast<std::size_t>(s.material[i])]; };
+  auto owned = [&](std::size_t i, double value) { return ghost_[i] ? 0.0 : value; };
+  EnergyAudit a;
+  a.time_s = measured_time_s_;
+  a.kinetic_J = comm_.sum(deterministic_sum(n, [&](std::size_t i) {
+    const double v2 = s.vx_m_per_s[i] * s.vx_m_per_s[i] + s.vy_m_per_s[i] * s.vy_m_per_s[i] +
+                      s.vz_m_per_s[i] * s.vz_m_per_s[i];
+    return owned(i, 0.5 * mass(i) * v2);
+  }));
+  a.pair_J = comm_.sum(std::accumulate(energies_.pair_J.begin(), energies_.pair_J.end(), 0.0));
+  a.bond_J = comm_.sum(std::accumulate(energies_.bond_J.begin(), energies_.bond_J.end(), 0.0));
+  a.broken_J = comm_.sum(deterministic_sum(n, [&](std::size_t i) { return owned(i, s.broken_energy_J[i]); }));
+  a.plastic_J =
+      bonds_.plastic()
+          ? comm_.sum(deterministic_sum(n, [&](std::size_t i) { return owned(i, bonds_.plastic_heat_J[i]); }))
+          : 0.0;
+  a.total_J = a.kinetic_J + a.pair_J + a.bond_J + a.broken_J + a.plastic_J;
+  a.px_kg_m_per_s =
+      comm_.sum(deterministic_sum(n, [&](std::size_t i) { return owned(i, mass(i) * s.vx_m_per_s[i]); }));
+  a.py_kg_m_per_s =
+      comm_.sum(deterministic_sum(n, [&](std::size_t i) { return owned(i, mass(i) * s.vy_m_per_s[i]); }));
+  a.pz_kg_m_per_s =
+      comm_.sum(deterministic_sum(n, [&](std::size_t i) { return owned(i, mass(i) * s.vz_m_per_s[i]); }));
+  std::int64_t slots = 0;
+  for (std::size_t i = 0; i < n; ++i) slots += ghost_[i] ? 0 : bonds_.intact_count(i);
+  a.bonds_intact = comm_.sum(slots) / 2;
+  double closest = kInfinity;
+  for (double d : energies_.min_pair_distance_m) closest = std::min(closest, d);
+  closest = comm_.min(closest);
+  a.min_pair_distance_m = std::isfinite(closest) ? closest : 0.0;
+  return a;
+}
+
+AssembledSystem DistributedSimulation::gather() const {
+  const RankBuffers all = comm_.gather(to_bytes(owned_records()), 0);
+  std::vector<ParticleRecord> records;
+  for (const auto& bytes : all) {
+    const std::vector<ParticleRecord> part = from_bytes<ParticleRecord>(bytes);
+    records.insert(records.end(), part.begin(), part.end());
+  }
+  if (comm_.rank() != 0) return {};
+  return assemble(std::move(records), table_.any_ductile());
+}
+
+double DistributedSimulation::imbalance() const {
+  const auto largest = comm_.max(static_cast<double>(owned_));
+  const auto total = static_cast<double>(comm_.sum(static_cast<std::uint64_t>(owned_)));
+  return total > 0 ? largest * comm_.size() / total : 1.0;
+}
+
+}  // namespace hvisim::parallel

@@ -1,0 +1,117 @@
+// The particle model on many ranks (MPI), with the same results bit for bit as one
+// process (dem/simulation.hpp). Each rank owns the particles inside its domain
+// (domain_decomposition.hpp) and holds ghosts: read-only copies of the other ranks'
+// particles within the halo width of its domain.
+//
+// Why the bits agree. Each particle sums its own forces, in an order fixed by ids
+// alone: its bond slots in slot order (ordered by the partner's id at t = 0), then
+// its neighbour-list contacts by storage index, and a rank stores its owned and
+// ghost particles together in id order, as a single process stores all of them. The
+// ghosts' positions and velocities are exact copies, so every pair distance, force
+// and bond failure is computed from the same bits. The decisions that need the
+// whole system are exact reductions: the fastest speed (a max) decides the
+// neighbour rebuilds on every rank at the same step, and a bond that breaks is
+// cleared by each of its two particles' owners from the same distance.
+//
+// The step, on every rank:
+//   1. opening half kick and drift of the owned particles (dem/verlet_drift.hpp);
+//   2. displacement bound += dt max|v| (max over all ranks); past skin/2:
+//        redistribute: particles that left the domain move to their new owner with
+//        their bonds (as partner ids) and bond state, the ghosts are chosen anew
+//        and the neighbour list is rebuilt;
+//      otherwise: the ghosts' positions and velocities are refreshed from their owners;
+//   3. the force pass over the owned particles, bond failures, closing half kick.
+//
+// Halo width [ours]: a ghost set chosen at a rebuild must serve until the next one,
+// while every particle moves at most skin/2. The owned particles' partners then
+// lie within the list radius r0 + skin (contacts), within r_fail + skin (intact
+// bonds: at most r_fail apart at the last pass, then at most skin closer or
+// farther) or farther than r0 + skin (broken bonds, which then cannot touch before
+// the next rebuild: their slot is left empty on this rank). So
+//   halo = max(r0 + skin, r_fail + skin)   over the materials' failure lengths.
+//
+// Not yet here (docs/ARCHITECTURE.md, Distributed runs): sleeping bodies, load
+// rebalancing (the domains are cut once, from the initial positions), parallel
+// output; the energy audit is a sum over ranks whose last bits depend on the rank
+// count (the state does not).
+#pragma once
+
+#include "dem/bond_slots.hpp"
+#include "dem/forces.hpp"
+#include "dem/interactions.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particle_state.hpp"
+#include "dem/simulation.hpp"
+#include "parallel/communicator.hpp"
+#include "parallel/domain_decomposition.hpp"
+#include "parallel/particle_record.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hvisim::parallel {
+
+class DistributedSimulation {
+ public:
+  // Collective. Every rank passes the same whole initial system (built the same way
+  // on each rank, e.g. by build_system) and keeps the particles of its own domain.
+  DistributedSimulation(Communicator comm, const ParticleState& whole, const BondSlots& whole_bonds,
+                        InteractionTable table, double dt_s, double skin_fraction);
+
+  // Collective. One velocity-Verlet step (as Simulation::step).
+  void step(bool measure);
+
+  // Collective. Energies and momentum of the whole system after the last measured
+  // step, the same on every rank.
+  EnergyAudit audit() const;
+
+  // Collective. The whole system on rank 0, in id order (empty on the other ranks).
+  AssembledSystem gather() const;
+
+  // Collective. Largest owned count over the mean: 1 is a perfect balance.
+  double imbalance() const;
+
+  std::size_t owned_count() const { return owned_; }
+  std::size_t ghost_count() const { return local_.size() - owned_; }
+  const std::vector<DomainBox>& domains() const { return boxes_; }
+  double halo_m() const { return halo_m_; }
+  std::int64_t steps_done() const { return steps_; }
+  double time_s() const { return static_cast<double>(steps_) * dt_s_; }
+  std::uint64_t broken_slots() const { return broken_slots_; }
+  std::uint64_t bonds_broken() const { return broken_slots_ / 2; }
+  std::size_t redistributions() const { return redistributions_; }
+  const Communicator& communicator() const { return comm_; }
+
+ private:
+  std::vector<ParticleRecord> owned_records() const;
+  // Lays out this rank's particles from its owned records: ghosts, id order, bond
+  // partners as local indices, the neighbour list.
+  void lay_out(std::vector<ParticleRecord> owned);
+  void redistribute();
+  void refresh_ghosts();
+
+  Communicator comm_;
+  InteractionTable table_;
+  std::vector<DomainBox> boxes_;           // index = rank
+  ParticleState local_;                    // owned and ghost particles together, in id order
+  BondSlots bonds_;                        // local indices; ghosts have no slots
+  std::vector<std::uint64_t> partner_id_;  // kMaxBondsPerParticle per local particle (ghosts: none)
+  std::vector<std::uint8_t> ghost_;        // 1: a copy of another rank's particle
+  std::size_t owned_ = 0;
+  std::vector<std::vector<std::uint32_t>> ghosts_sent_;      // per rank: local indices sent as ghosts
+  std::vector<std::vector<std::uint32_t>> ghosts_received_;  // per rank: local indices of its ghosts here
+  NeighborList neighbors_;
+  NeighborListBuilder builder_;
+  PotentialEnergies energies_;
+  std::vector<double> inverse_mass_;  // per material, 1/kg
+  double dt_s_;
+  double skin_m_;
+  double halo_m_;
+  double displacement_bound_m_ = 0;
+  double measured_time_s_ = 0;
+  std::int64_t steps_ = 0;
+  std::uint64_t broken_slots_ = 0;
+  std::size_t redistributions_ = 0;
+};
+
+}  // namespace hvisim::parallel

@@ -1,0 +1,77 @@
+#include "parallel/particle_record.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace hvisim::parallel {
+
+ParticleRecord make_record(const ParticleState& s, const BondSlots& bonds,
+                           const std::vector<std::uint64_t>& partner_ids, std::size_t i) {
+  ParticleRecord r{};
+  r.id = s.id[i];
+  r.x[0] = s.x_m[i], r.x[1] = s.y_m[i], r.x[2] = s.z_m[i];
+  r.v[0] = s.vx_m_per_s[i], r.v[1] = s.vy_m_per_s[i], r.v[2] = s.vz_m_per_s[i];
+  r.f[0] = s.fx_N[i], r.f[1] = s.fy_N[i], r.f[2] = s.fz_N[i];
+  r.x0[0] = s.x0_m[i], r.x0[1] = s.y0_m[i], r.x0[2] = s.z0_m[i];
+  r.broken_energy_J = s.broken_energy_J[i];
+  r.plastic_heat_J = bonds.plastic() ? bonds.plastic_heat_J[i] : 0.0;
+  for (int b = 0; b < kMaxBondsPerParticle; ++b) {
+    const std::size_t slot = i * kMaxBondsPerParticle + static_cast<std::size_t>(b);
+    r.partner_id[b] = partner_ids[slot];
+    r.plastic_m[b] = bonds.plastic() ? bonds.plastic_m[slot] : 0.0;
+  }
+  r.body = s.body[i];
+  r.material = s.material[i];
+  r.intact_mask = bonds.intact_mask[i];
+  r.fixed = s.fixed[i];
+  return r;
+}
+
+std::vector<std::uint64_t> partner_ids_of(const ParticleState& s, const BondSlots& bonds) {
+  std::vector<std::uint64_t> ids(bonds.partner.size(), kNoPartnerId);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (bonds.partner[k] != kNoBond) ids[k] = s.id[bonds.partner[k]];
+  return ids;
+}
+
+AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic) {
+  std::sort(records.begin(), records.end(),
+            [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; });
+  const std::size_t n = records.size();
+  AssembledSystem out;
+  ParticleState& s = out.state;
+  s.resize(n);
+  out.bonds.resize(n);
+  if (plastic) out.bonds.enable_plasticity();
+  const auto index_of = [&](std::uint64_t id) {
+    const auto it = std::lower_bound(records.begin(), records.end(), id,
+                                     [](const ParticleRecord& r, std::uint64_t v) { return r.id < v; });
+    if (it == records.end() || it->id != id)
+      throw std::runtime_error(fmt::format("bond partner {} is not among the gathered particles", id));
+    return static_cast<std::uint32_t>(it - records.begin());
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleRecord& r = records[i];
+    s.id[i] = r.id;
+    s.x_m[i] = r.x[0], s.y_m[i] = r.x[1], s.z_m[i] = r.x[2];
+    s.vx_m_per_s[i] = r.v[0], s.vy_m_per_s[i] = r.v[1], s.vz_m_per_s[i] = r.v[2];
+    s.fx_N[i] = r.f[0], s.fy_N[i] = r.f[1], s.fz_N[i] = r.f[2];
+    s.x0_m[i] = r.x0[0], s.y0_m[i] = r.x0[1], s.z0_m[i] = r.x0[2];
+    s.broken_energy_J[i] = r.broken_energy_J;
+    s.body[i] = r.body;
+    s.material[i] = r.material;
+    s.fixed[i] = r.fixed;
+    out.bonds.intact_mask[i] = r.intact_mask;
+    std::uint32_t* slot = out.bonds.of(i);
+    for (int b = 0; b < kMaxBondsPerParticle; ++b) {
+      slot[b] = r.partner_id[b] == kNoPartnerId ? kNoBond : index_of(r.partner_id[b]);
+      if (plastic)
+        out.bonds.plastic_m[i * kMaxBondsPerParticle + static_cast<std::size_t>(b)] = r.plastic_m[b];
+    }
+    if (plastic) out.bonds.plastic_heat_J[i] = r.plastic_heat_J;
+  }
+  return out;
+}
+
+}  // namespace hvisim::parallel

@@ -1,0 +1,96 @@
+// The distributed engine on one rank (no MPI needed): the same bits as the
+// single-process engine, and its building blocks (domains, particle records).
+#include "parallel/distributed_simulation.hpp"
+#include "parallel/domain_decomposition.hpp"
+#include "parallel/particle_record.hpp"
+
+#include "distributed_run.hpp"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <limits>
+
+namespace hvisim {
+namespace {
+
+using parallel::DomainBox;
+
+TEST(Domains, BisectionTilesSpaceAndBalancesTheCounts) {
+  const BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  const ParticleState& s = sys.state;
+  for (int ranks : {1, 2, 3, 4, 7}) {
+    const std::vector<DomainBox> boxes = parallel::bisect_domains(s, ranks);
+    ASSERT_EQ(boxes.size(), static_cast<std::size_t>(ranks));
+    std::vector<std::size_t> count(boxes.size(), 0);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      int holders = 0;
+      for (const DomainBox& b : boxes) holders += b.contains(s.x_m[i], s.y_m[i], s.z_m[i]);
+      EXPECT_EQ(holders, 1) << "particle " << i << " with " << ranks << " ranks";
+      ++count[static_cast<std::size_t>(parallel::owner_of(boxes, s.x_m[i], s.y_m[i], s.z_m[i]))];
+    }
+    // Cuts fall on lattice planes (ties go to one side): each domain within a few
+    // planes' worth (about 15 % here) of its share.
+    const double share = static_cast<double>(s.size()) / ranks;
+    for (std::size_t c : count) EXPECT_NEAR(static_cast<double>(c), share, 0.15 * share) << ranks << " ranks";
+    // Far away, in any direction, there is still an owner.
+    const double far = 1e3;
+    EXPECT_NO_THROW(parallel::owner_of(boxes, far, -far, far));
+  }
+  EXPECT_THROW(parallel::owner_of(parallel::bisect_domains(s, 2), std::nan(""), 0, 0), std::runtime_error);
+  EXPECT_THROW(parallel::bisect_domains(s, 0), std::invalid_argument);
+}
+
+TEST(Domains, DistanceToABoxIsZeroInsideAndEuclideanOutside) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const DomainBox b{{0, 0, -inf}, {1, 2, inf}};
+  EXPECT_EQ(b.distance_squared(0.5, 1, 7), 0.0);
+  EXPECT_DOUBLE_EQ(b.distance_squared(-3, 6, 0), 9.0 + 16.0);
+  EXPECT_TRUE(b.contains(0, 0, 0));
+  EXPECT_FALSE(b.contains(1, 0, 0));  // half-open: the upper face belongs to the next box
+}
+
+TEST(ParticleRecords, AssemblingTheRecordsOfASystemGivesItBack) {
+  Scenario scenario = testing::small_impact(BondModel::ductile);
+  BuiltSystem sys = build_system(scenario);
+  sys.bonds.enable_plasticity();
+  sys.bonds.plastic_m[5] = 1e-7;
+  sys.bonds.plastic_heat_J[3] = 2e-9;
+  sys.bonds.intact_mask[7] = 0x0f0;
+  const std::vector<std::uint64_t> ids = parallel::partner_ids_of(sys.state, sys.bonds);
+  std::vector<parallel::ParticleRecord> records;
+  for (std::size_t i = sys.state.size(); i-- > 0;)  // reversed: assemble sorts by id
+    records.push_back(parallel::make_record(sys.state, sys.bonds, ids, i));
+  const parallel::AssembledSystem back =
+      parallel::assemble(parallel::from_bytes<parallel::ParticleRecord>(parallel::to_bytes(records)), true);
+  EXPECT_EQ(back.state.id, sys.state.id);
+  EXPECT_EQ(back.state.x_m, sys.state.x_m);
+  EXPECT_EQ(back.state.vz_m_per_s, sys.state.vz_m_per_s);
+  EXPECT_EQ(back.state.body, sys.state.body);
+  EXPECT_EQ(back.state.material, sys.state.material);
+  EXPECT_EQ(back.bonds.partner, sys.bonds.partner);
+  EXPECT_EQ(back.bonds.intact_mask, sys.bonds.intact_mask);
+  EXPECT_EQ(back.bonds.plastic_m, sys.bonds.plastic_m);
+  EXPECT_EQ(back.bonds.plastic_heat_J, sys.bonds.plastic_heat_J);
+  records.pop_back();  // particle 0 is gone: its partners' slots cannot be mapped
+  EXPECT_THROW(parallel::assemble(records, true), std::runtime_error);
+  std::vector<std::byte> cut = parallel::to_bytes(records);
+  cut.pop_back();
+  EXPECT_THROW(parallel::from_bytes<parallel::ParticleRecord>(cut), std::runtime_error);
+}
+
+TEST(DistributedEngine, OneRankGivesTheSingleProcessBitsForBrittleAndDuctileBonds) {
+  for (BondModel bond : {BondModel::brittle, BondModel::ductile}) {
+    const testing::ComparedRuns r =
+        testing::run_both(testing::small_impact(bond), 300, parallel::Communicator::self());
+    EXPECT_GT(r.serial_broken, 0u);
+    EXPECT_GT(r.redistributions, 0u);
+    EXPECT_EQ(r.ghosts, 0u);
+    EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+    EXPECT_EQ(r.distributed_broken, r.serial_broken);
+    EXPECT_EQ(r.distributed_audit.total_J, r.serial_audit.total_J);
+    EXPECT_EQ(r.distributed_audit.bonds_intact, r.serial_audit.bonds_intact);
+  }
+}
+
+}  // namespace
+}  // namespace hvisim

@@ -1,0 +1,50 @@
+// Run under mpiexec with 1, 2 and 4 ranks (tests/parallel/CMakeLists.txt): the
+// distributed engine ends bit for bit where the single-process engine does.
+#include "parallel/communicator.hpp"
+
+#include "distributed_run.hpp"
+
+#include <gtest/gtest.h>
+#include <cmath>
+
+namespace hvisim {
+namespace {
+
+void expect_same_as_one_process(BondModel bond) {
+  const parallel::Communicator world = parallel::Communicator::world();
+  const testing::ComparedRuns r = testing::run_both(testing::small_impact(bond), 300, world);
+  EXPECT_GT(r.serial_broken, 0u);
+  EXPECT_GT(r.redistributions, 0u);
+  const std::uint64_t ghosts = world.sum(static_cast<std::uint64_t>(r.ghosts));
+  if (world.size() > 1) {
+    EXPECT_GT(ghosts, 0u);
+  }
+  EXPECT_LT(r.imbalance, 1.3);
+  if (world.rank() == 0) {
+    EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+  }
+  EXPECT_EQ(r.distributed_broken, r.serial_broken);
+  EXPECT_EQ(r.distributed_audit.bonds_intact, r.serial_audit.bonds_intact);
+  // The audit is a sum over ranks: equal to round-off, not to the bit.
+  EXPECT_NEAR(r.distributed_audit.total_J, r.serial_audit.total_J, 1e-12 * std::abs(r.serial_audit.total_J));
+  EXPECT_NEAR(r.distributed_audit.pz_kg_m_per_s, r.serial_audit.pz_kg_m_per_s,
+              1e-12 * std::abs(r.serial_audit.pz_kg_m_per_s));
+}
+
+TEST(Mpi, BrittleImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::brittle); }
+TEST(Mpi, DuctileImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::ductile); }
+
+}  // namespace
+}  // namespace hvisim
+
+int main(int argc, char** argv) {
+  hvisim::parallel::MpiSession mpi(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Rank 0 reports; the others stay quiet but still fail the run through their exit code.
+  if (hvisim::parallel::Communicator::world().rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int failed = RUN_ALL_TESTS();
+  return hvisim::parallel::Communicator::world().any(failed != 0) ? 1 : 0;
+}
