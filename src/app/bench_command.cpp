@@ -44,10 +44,42 @@ nlohmann::ordered_json to_json(const BenchResult& r) {
   j["neighbor_builds"] = r.neighbor_builds;
   j["energy_drift"] = r.energy_drift;
   j["state_checksum"] = r.state_checksum;
+  j["ranks"] = r.ranks;
+  if (r.ranks > 1)
+    j["distributed"] = {{"imbalance", r.imbalance},
+                        {"ghosts_per_owned", r.ghosts_per_owned},
+                        {"communication_s", r.communication_s},
+                        {"reductions_s", r.reductions_s},
+                        {"redistributions", r.redistributions}};
   return j;
 }
 
+void print_distributed_table(const BenchResult& r) {
+  fmt::print("scene      {}: {}\n", r.scene, r.description);
+  fmt::print("particles  {}   steps {}   ranks {} x {} threads   dt {:.4g} s\n", r.particles, r.steps,
+             r.ranks, r.threads, r.dt_s);
+  fmt::print("speed      {:.3f} M particle-steps/s ({:.4g} s for the steps, {:.3g} s setup)\n",
+             r.particle_steps_per_second / 1e6, r.stepping_s, r.setup_s);
+  const auto share = [&](double s) { return r.stepping_s > 0 ? 100.0 * s / r.stepping_s : 0.0; };
+  fmt::print("phases     force pass      {:8.3f} s  {:5.1f} %   (slowest rank in each phase)\n",
+             r.phases.bond_forces_s, share(r.phases.bond_forces_s));
+  fmt::print("           integration     {:8.3f} s  {:5.1f} %\n", r.phases.integration_s,
+             share(r.phases.integration_s));
+  fmt::print("           communication   {:8.3f} s  {:5.1f} %  ({} redistributions)\n", r.communication_s,
+             share(r.communication_s), r.redistributions);
+  fmt::print("           reductions      {:8.3f} s  {:5.1f} %  (includes waiting for slower ranks)\n",
+             r.reductions_s, share(r.reductions_s));
+  fmt::print("domains    imbalance {:.3f} (largest / mean owned), {:.3f} ghosts per particle\n", r.imbalance,
+             r.ghosts_per_owned);
+  fmt::print(
+      "memory     {:.0f} bytes/particle peak resident growth, all ranks (each builds the whole scene)\n",
+      r.bytes_per_particle);
+  fmt::print("check      energy drift {:.2e}, {} bonds broke, state checksum {}\n", r.energy_drift,
+             r.bonds_broken, r.state_checksum);
+}
+
 void print_table(const BenchResult& r) {
+  if (r.ranks > 1) return print_distributed_table(r);
   fmt::print("scene      {}: {}\n", r.scene, r.description);
   fmt::print("particles  {}   steps {}   threads {}   dt {:.4g} s\n", r.particles, r.steps, r.threads,
              r.dt_s);
@@ -100,7 +132,7 @@ int bench_command(const BenchCommandOptions& options) {
     return kExitBadInput;
   }
   std::optional<Progress> progress;
-  if (!options.json)
+  if (!options.json && parallel::Communicator::world().rank() == 0)
     o.progress = [&](std::int64_t done, double time_s) {
       if (!progress)
         progress.emplace(o.steps, time_s * static_cast<double>(o.steps) / static_cast<double>(done), false);
@@ -119,9 +151,12 @@ int bench_command(const BenchCommandOptions& options) {
       SnapshotScratch scratch;
       series.write(snapshot_frame(sim, scratch));
     };
+  const parallel::Communicator world = parallel::Communicator::world();
+  const bool distributed = world.size() > 1;
+  if (distributed) o.write_output = nullptr;  // no parallel output yet: the output phase is not timed
   BenchResult r;
   try {
-    r = run_bench(o);
+    r = distributed ? run_bench_distributed(o, world) : run_bench(o);
   } catch (const std::exception& e) {
     std::error_code ignored;
     std::filesystem::remove_all(out_dir, ignored);
@@ -130,6 +165,7 @@ int bench_command(const BenchCommandOptions& options) {
   }
   std::error_code ignored;
   std::filesystem::remove_all(out_dir, ignored);
+  if (world.rank() != 0) return kExitOk;
   if (options.json)
     fmt::print("{}\n", to_json(r).dump(2));
   else

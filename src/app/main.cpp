@@ -2,6 +2,7 @@
 #include "app/analyze_command.hpp"
 #include "app/commands.hpp"
 #include "core/units.hpp"
+#include "parallel/communicator.hpp"
 
 #include <fmt/format.h>
 
@@ -10,6 +11,9 @@
 
 int main(int argc, char** argv) {
   using namespace hvisim;
+  // MPI starts only under a launcher (mpirun -np N hvisim ...); a plain hvisim never touches it.
+  std::optional<parallel::MpiSession> mpi;
+  if (parallel::MpiSession::launched_by_mpi()) mpi.emplace(argc, argv);
   CLI::App app{"hvisim: discrete-element simulation of hypervelocity impact (Watson-Steinhauser model)"};
   app.set_version_flag("--version", std::string("hvisim ") + HVISIM_VERSION);
   app.require_subcommand(1);
@@ -160,6 +164,16 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);
+    return kExitBadInput;
+  }
+  // Distributed so far: the engine and its benchmark (docs/ARCHITECTURE.md, Distributed runs).
+  const parallel::Communicator world = parallel::Communicator::world();
+  if (world.size() > 1 && !*bench_cmd) {
+    if (world.rank() == 0)
+      fmt::print(stderr,
+                 "hvisim: started on {} MPI ranks, but only `hvisim bench` runs distributed in this version; "
+                 "run the other commands as a single process (threads: -j)\n",
+                 world.size());
     return kExitBadInput;
   }
   if (!run_output.empty()) run.output_dir = run_output;

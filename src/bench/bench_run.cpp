@@ -1,6 +1,7 @@
 #include "bench/bench_run.hpp"
 
 #include "core/process_memory.hpp"
+#include "parallel/distributed_simulation.hpp"
 
 #include <omp.h>
 #include <chrono>
@@ -71,6 +72,63 @@ BenchResult run_bench(const BenchOptions& o) {
   const std::size_t peak = peak_resident_bytes();
   r.bytes_per_particle =
       per_particle(peak > resident_before ? static_cast<double>(peak - resident_before) : 0.0, n);
+  return r;
+}
+
+BenchResult run_bench_distributed(const BenchOptions& o, const parallel::Communicator& comm) {
+  reset_peak_resident();
+  const std::size_t resident_before = resident_bytes();
+
+  BenchResult r;
+  const Clock::time_point setup_start = Clock::now();
+  BenchScene scene = make_bench_scene(o.scene, o.particles, o.bonds);
+  r.scene = scene.name;
+  r.description = scene.description;
+  r.dt_s = scene.dt_s;
+  const std::size_t n = scene.particles.state.size();
+  parallel::DistributedSimulation sim(comm, scene.particles.state, scene.particles.bonds, scene.table,
+                                      scene.dt_s, scene.skin_fraction);
+  scene = BenchScene{};  // every rank built the whole scene; keep only its part
+  r.setup_s = comm.max(seconds_since(setup_start));
+  r.particles = n;
+  r.steps = o.steps;
+  r.threads = omp_get_max_threads();
+  r.ranks = comm.size();
+  const EnergyAudit start = sim.audit();
+  r.bonds_per_particle_start = per_particle(2.0 * static_cast<double>(start.bonds_intact), n);
+  const parallel::DistributedPhaseTimes before = sim.phase_times();
+
+  const Clock::time_point stepping_start = Clock::now();
+  for (std::int64_t step = 1; step <= o.steps; ++step) {
+    sim.step(step == o.steps);
+    if (o.progress && comm.rank() == 0 && (step % 10 == 0 || step == o.steps)) o.progress(step, sim.time_s());
+  }
+  r.stepping_s = comm.max(seconds_since(stepping_start));
+  r.particle_steps_per_second =
+      r.stepping_s > 0 ? static_cast<double>(n) * static_cast<double>(o.steps) / r.stepping_s : 0.0;
+  const parallel::DistributedPhaseTimes& p = sim.phase_times();
+  r.phases.integration_s = comm.max(p.integration_s - before.integration_s);
+  r.phases.bond_forces_s = comm.max(p.forces_s - before.forces_s);  // the whole force pass
+  r.communication_s =
+      comm.max((p.ghost_refresh_s - before.ghost_refresh_s) + (p.redistribution_s - before.redistribution_s));
+  r.reductions_s = comm.max(p.reductions_s - before.reductions_s);
+
+  const EnergyAudit end = o.steps > 0 ? sim.audit() : start;
+  r.bonds_per_particle_end = per_particle(2.0 * static_cast<double>(end.bonds_intact), n);
+  r.energy_drift = start.total_J != 0 ? std::abs(end.total_J - start.total_J) / std::abs(start.total_J) : 0.0;
+  r.bonds_broken = sim.bonds_broken();
+  r.redistributions = sim.redistributions();
+  r.neighbor_builds = sim.redistributions() + 1;
+  r.contacts_per_particle =
+      per_particle(static_cast<double>(comm.sum(static_cast<std::uint64_t>(sim.contact_entries()))), n);
+  r.imbalance = sim.imbalance();
+  r.ghosts_per_owned =
+      per_particle(static_cast<double>(comm.sum(static_cast<std::uint64_t>(sim.ghost_count()))), n);
+  const std::size_t peak = peak_resident_bytes();
+  r.bytes_per_particle =
+      per_particle(comm.sum(peak > resident_before ? static_cast<double>(peak - resident_before) : 0.0), n);
+  const parallel::AssembledSystem whole = sim.gather();
+  if (comm.rank() == 0) r.state_checksum = state_checksum(whole.state);
   return r;
 }
 

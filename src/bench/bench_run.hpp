@@ -4,6 +4,7 @@
 
 #include "bench/bench_scene.hpp"
 #include "dem/simulation.hpp"
+#include "parallel/communicator.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -44,9 +45,22 @@ struct BenchResult {
   std::size_t neighbor_builds = 0;
   double energy_drift = 0;  // |E_end - E_0| / E_0
   std::string state_checksum;
+  // A distributed run (run_bench_distributed): ranks > 1, the phases are the slowest
+  // rank's, and these describe the decomposition at the end.
+  int ranks = 1;
+  double imbalance = 1;         // largest owned count / mean
+  double ghosts_per_owned = 0;  // ghost copies held / particles owned, over all ranks
+  double communication_s = 0;   // ghost refreshes and redistributions (slowest rank)
+  double reductions_s = 0;      // waiting in global reductions (slowest rank; shows imbalance)
+  std::size_t redistributions = 0;
 };
 
 BenchResult run_bench(const BenchOptions& options);
+
+// The same scene on the ranks of `comm` with the distributed engine
+// (parallel/distributed_simulation.hpp). Collective; every rank gets the result,
+// and the state checksum (of the gathered state) is on rank 0 only.
+BenchResult run_bench_distributed(const BenchOptions& options, const parallel::Communicator& comm);
 
 // Bytes per particle to budget for a bench run (engine arrays, set-up, allocator slack).
 inline constexpr double kBenchBytesPerParticleBudget = 250;

@@ -1,5 +1,6 @@
 #include "parallel/communicator.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -189,5 +190,12 @@ std::vector<std::byte> Communicator::broadcast(std::vector<std::byte> bytes, int
 #endif
 
 Communicator Communicator::self() { return Communicator(false, 0, 1); }
+
+bool MpiSession::launched_by_mpi() {
+  // Open MPI, PMIx (Open MPI 4+, Slurm), PMI (MPICH, Intel MPI, Slurm).
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
+    if (std::getenv(variable)) return true;
+  return false;
+}
 
 }  // namespace hvisim::parallel

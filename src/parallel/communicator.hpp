@@ -25,6 +25,9 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
   // True if MPI runs (built with it and initialised here or before).
   static bool active();
+  // True if this process was started by an MPI launcher (mpirun, mpiexec, srun):
+  // only then does main() initialise MPI, so that a plain `hvisim run` never does.
+  static bool launched_by_mpi();
 };
 
 // Bytes sent to or received from each rank, indexed by rank.

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -16,6 +17,15 @@ namespace hvisim::parallel {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+using Clock = std::chrono::steady_clock;
+// Seconds since t; moves t to now.
+double lap(Clock::time_point& t) {
+  const Clock::time_point now = Clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
 
 GhostRecord ghost_of(const ParticleRecord& r) {
   GhostRecord g{};
@@ -28,6 +38,21 @@ GhostRecord ghost_of(const ParticleRecord& r) {
   g.material = r.material;
   g.fixed = r.fixed;
   return g;
+}
+
+// Records in id order. They come nearly sorted (the particles that stay, in id
+// order, then the arrivals), and are large: sort (id, index) pairs, then copy each
+// once into `scratch` (kept between calls, like `records`, so that no fresh pages
+// are touched at every redistribution) and swap.
+void sort_by_id(std::vector<ParticleRecord>& records, std::vector<ParticleRecord>& scratch) {
+  const auto by_id = [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; };
+  if (std::is_sorted(records.begin(), records.end(), by_id)) return;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(records.size());
+  for (std::size_t k = 0; k < records.size(); ++k) order[k] = {records[k].id, static_cast<std::uint32_t>(k)};
+  std::sort(order.begin(), order.end());
+  scratch.clear();
+  for (const auto& [id, k] : order) scratch.push_back(records[k]);
+  records.swap(scratch);
 }
 
 // Position and velocity of a ghost, refreshed every step between rebuilds.
@@ -55,28 +80,25 @@ DistributedSimulation::DistributedSimulation(Communicator comm, const ParticleSt
   if (table_.any_ductile() && !bonds.plastic()) bonds.enable_plasticity();
   const std::vector<std::uint64_t> ids = partner_ids_of(whole, bonds);
   const DomainBox& mine = boxes_[static_cast<std::size_t>(comm_.rank())];
-  std::vector<ParticleRecord> owned;
+  std::vector<ParticleRecord>& owned = records_;
   for (std::size_t i = 0; i < whole.size(); ++i)
     if (mine.contains(whole.x_m[i], whole.y_m[i], whole.z_m[i]))
       owned.push_back(make_record(whole, bonds, ids, i));
-  lay_out(std::move(owned));
+  lay_out(owned);
   // The initial forces and energies, as Simulation's constructor computes them.
   compute_forces(local_, bonds_, neighbors_, table_, 0.0, &energies_, ghost_.data());
 }
 
-std::vector<ParticleRecord> DistributedSimulation::owned_records() const {
-  std::vector<ParticleRecord> records;
-  records.reserve(owned_);
+void DistributedSimulation::owned_records(std::vector<ParticleRecord>& records) const {
+  records.clear();
   for (std::size_t i = 0; i < local_.size(); ++i)
     if (!ghost_[i]) records.push_back(make_record(local_, bonds_, partner_id_, i));
-  return records;
 }
 
-void DistributedSimulation::lay_out(std::vector<ParticleRecord> owned) {
+void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   const auto me = static_cast<std::size_t>(comm_.rank());
-  std::sort(owned.begin(), owned.end(),
-            [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; });
+  sort_by_id(owned, record_scratch_);
 
   // Ghosts: each owned particle within the halo of another rank's domain is sent there.
   const double halo2 = halo_m_ * halo_m_;
@@ -162,6 +184,7 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord> owned) {
   for (std::size_t r = 0; r < ranks; ++r)
     for (std::uint32_t k : sent_owned[r]) ghosts_sent_[r].push_back(local_of_owned[k]);
 
+  index_of_id_.build(s.id);
   // Bond partners from ids to local indices. A partner beyond the halo can only be
   // the partner of a broken bond (header): its slot stays empty here.
   for (std::size_t i = 0; i < n; ++i) {
@@ -170,9 +193,9 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord> owned) {
     for (int b = 0; b < kMaxBondsPerParticle; ++b) {
       const std::uint64_t id = partner_id_[i * kMaxBondsPerParticle + static_cast<std::size_t>(b)];
       if (id == kNoPartnerId) continue;
-      const auto it = std::lower_bound(s.id.begin(), s.id.end(), id);
-      if (it != s.id.end() && *it == id) {
-        slot[b] = static_cast<std::uint32_t>(it - s.id.begin());
+      const std::uint32_t j = index_of_id_.find(id);
+      if (j != IdIndex::kAbsent) {
+        slot[b] = j;
       } else if (bonds_.intact(i, b)) {
         throw std::logic_error(fmt::format("rank {}: the intact bond {}-{} reaches beyond the halo ({} m)",
                                            me, s.id[i], id, halo_m_));
@@ -186,12 +209,20 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord> owned) {
 void DistributedSimulation::redistribute() {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   const auto me = static_cast<std::size_t>(comm_.rank());
-  std::vector<ParticleRecord> stay;
+  // The records of the particles that stay are compacted to the front of records_.
+  std::vector<ParticleRecord>& stay = records_;
+  owned_records(stay);
   std::vector<std::vector<ParticleRecord>> leave(ranks);
-  for (ParticleRecord& r : owned_records()) {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < stay.size(); ++k) {
+    const ParticleRecord& r = stay[k];
     const auto owner = static_cast<std::size_t>(owner_of(boxes_, r.x[0], r.x[1], r.x[2]));
-    (owner == me ? stay : leave[owner]).push_back(r);
+    if (owner == me)
+      stay[kept++] = r;
+    else
+      leave[owner].push_back(r);
   }
+  stay.resize(kept);
   RankBuffers out(ranks);
   for (std::size_t r = 0; r < ranks; ++r) out[r] = to_bytes(leave[r]);
   const RankBuffers in = comm_.exchange(std::move(out));
@@ -199,7 +230,7 @@ void DistributedSimulation::redistribute() {
     const std::vector<ParticleRecord> arrived = from_bytes<ParticleRecord>(in[r]);
     stay.insert(stay.end(), arrived.begin(), arrived.end());
   }
-  lay_out(std::move(stay));
+  lay_out(stay);
   ++redistributions_;
 }
 
@@ -231,15 +262,24 @@ void DistributedSimulation::refresh_ghosts() {
 }
 
 void DistributedSimulation::step(bool measure) {
-  const double max_v2 = comm_.max(open_kick_and_drift(local_, inverse_mass_, ghost_.data(), dt_s_));
+  Clock::time_point t = Clock::now();
+  const double local_max_v2 = open_kick_and_drift(local_, inverse_mass_, ghost_.data(), dt_s_);
+  phase_times_.integration_s += lap(t);
+  const double max_v2 = comm_.max(local_max_v2);
+  phase_times_.reductions_s += lap(t);
   displacement_bound_m_ += dt_s_ * std::sqrt(max_v2);
-  if (displacement_bound_m_ > 0.5 * skin_m_)
+  if (displacement_bound_m_ > 0.5 * skin_m_) {
     redistribute();  // resets the bound
-  else
+    phase_times_.redistribution_s += lap(t);
+  } else {
     refresh_ghosts();
+    phase_times_.ghost_refresh_s += lap(t);
+  }
   const ForcePassStats stats = compute_forces(local_, bonds_, neighbors_, table_, 0.5 * dt_s_,
                                               measure ? &energies_ : nullptr, ghost_.data());
+  phase_times_.forces_s += lap(t);
   broken_slots_ += comm_.sum(stats.cleared_slots);
+  phase_times_.reductions_s += lap(t);
   ++steps_;
   if (measure) measured_time_s_ = time_s();
 }
@@ -281,7 +321,9 @@ EnergyAudit DistributedSimulation::audit() const {
 }
 
 AssembledSystem DistributedSimulation::gather() const {
-  const RankBuffers all = comm_.gather(to_bytes(owned_records()), 0);
+  std::vector<ParticleRecord> mine;
+  owned_records(mine);
+  const RankBuffers all = comm_.gather(to_bytes(mine), 0);
   std::vector<ParticleRecord> records;
   for (const auto& bytes : all) {
     const std::vector<ParticleRecord> part = from_bytes<ParticleRecord>(bytes);

@@ -44,12 +44,22 @@
 #include "dem/simulation.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/domain_decomposition.hpp"
+#include "parallel/id_index.hpp"
 #include "parallel/particle_record.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace hvisim::parallel {
+
+// Wall-clock seconds of this rank in each part of the step, since construction.
+struct DistributedPhaseTimes {
+  double integration_s = 0;     // kick and drift of the owned particles
+  double ghost_refresh_s = 0;   // sending and receiving the ghosts' motion between rebuilds
+  double redistribution_s = 0;  // migration, new ghosts, local layout, neighbour list
+  double forces_s = 0;          // the force pass with failures and the closing kick
+  double reductions_s = 0;      // waiting in the global max and sums (includes load imbalance)
+};
 
 class DistributedSimulation {
  public:
@@ -81,12 +91,15 @@ class DistributedSimulation {
   std::uint64_t bonds_broken() const { return broken_slots_ / 2; }
   std::size_t redistributions() const { return redistributions_; }
   const Communicator& communicator() const { return comm_; }
+  const DistributedPhaseTimes& phase_times() const { return phase_times_; }
+  // This rank's neighbour-list entries (owned particles' contacts) and bond-slot partners.
+  std::size_t contact_entries() const { return neighbors_.index.size(); }
 
  private:
-  std::vector<ParticleRecord> owned_records() const;
+  void owned_records(std::vector<ParticleRecord>& records) const;
   // Lays out this rank's particles from its owned records: ghosts, id order, bond
   // partners as local indices, the neighbour list.
-  void lay_out(std::vector<ParticleRecord> owned);
+  void lay_out(std::vector<ParticleRecord>& owned);
   void redistribute();
   void refresh_ghosts();
 
@@ -112,6 +125,9 @@ class DistributedSimulation {
   std::int64_t steps_ = 0;
   std::uint64_t broken_slots_ = 0;
   std::size_t redistributions_ = 0;
+  DistributedPhaseTimes phase_times_;
+  IdIndex index_of_id_;                                   // local particles' ids -> local indices
+  std::vector<ParticleRecord> records_, record_scratch_;  // redistribution buffers, kept between calls
 };
 
 }  // namespace hvisim::parallel

@@ -1,5 +1,7 @@
 #include "parallel/particle_record.hpp"
 
+#include "parallel/id_index.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -44,12 +46,15 @@ AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic) {
   s.resize(n);
   out.bonds.resize(n);
   if (plastic) out.bonds.enable_plasticity();
+  std::vector<std::uint64_t> ids(n);
+  for (std::size_t i = 0; i < n; ++i) ids[i] = records[i].id;
+  IdIndex index;
+  index.build(ids);
   const auto index_of = [&](std::uint64_t id) {
-    const auto it = std::lower_bound(records.begin(), records.end(), id,
-                                     [](const ParticleRecord& r, std::uint64_t v) { return r.id < v; });
-    if (it == records.end() || it->id != id)
+    const std::uint32_t k = index.find(id);
+    if (k == IdIndex::kAbsent)
       throw std::runtime_error(fmt::format("bond partner {} is not among the gathered particles", id));
-    return static_cast<std::uint32_t>(it - records.begin());
+    return k;
   };
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleRecord& r = records[i];

@@ -2,6 +2,7 @@
 // single-process engine, and its building blocks (domains, particle records).
 #include "parallel/distributed_simulation.hpp"
 #include "parallel/domain_decomposition.hpp"
+#include "parallel/id_index.hpp"
 #include "parallel/particle_record.hpp"
 
 #include "distributed_run.hpp"
@@ -47,6 +48,18 @@ TEST(Domains, DistanceToABoxIsZeroInsideAndEuclideanOutside) {
   EXPECT_DOUBLE_EQ(b.distance_squared(-3, 6, 0), 9.0 + 16.0);
   EXPECT_TRUE(b.contains(0, 0, 0));
   EXPECT_FALSE(b.contains(1, 0, 0));  // half-open: the upper face belongs to the next box
+}
+
+TEST(IdIndex, FindsEveryIdAndNothingElse) {
+  std::vector<std::uint64_t> ids;
+  for (std::uint64_t k = 0; k < 5000; ++k) ids.push_back(k * k * 7919 + 3);  // sparse, unordered hashes
+  parallel::IdIndex index;
+  index.build(ids);
+  for (std::size_t k = 0; k < ids.size(); ++k) EXPECT_EQ(index.find(ids[k]), k);
+  EXPECT_EQ(index.find(4), parallel::IdIndex::kAbsent);
+  EXPECT_EQ(index.find(ids.back() + 1), parallel::IdIndex::kAbsent);
+  index.build({});
+  EXPECT_EQ(index.find(3), parallel::IdIndex::kAbsent);
 }
 
 TEST(ParticleRecords, AssemblingTheRecordsOfASystemGivesItBack) {
