@@ -160,6 +160,10 @@ int bench_command(const BenchCommandOptions& options) {
   } catch (const std::exception& e) {
     std::error_code ignored;
     std::filesystem::remove_all(out_dir, ignored);
+    if (distributed) {
+      fmt::print(stderr, "hvisim bench: rank {} of {}: {}\n", world.rank(), world.size(), e.what());
+      world.abort(kExitRunFailed);  // the other ranks wait in a collective: end them too
+    }
     fmt::print(stderr, "hvisim bench: {}\n", e.what());
     return kExitRunFailed;
   }

@@ -2,7 +2,8 @@
 //   HVISIM_FAULT_INJECT=<fault>@<step>
 // asks for one fault at one step; the code that can fail that way asks
 // fault_requested(). Faults: "interrupt" (raise SIGINT after the step),
-// "checkpoint-write" (die half-way through writing that step's checkpoint).
+// "checkpoint-write" (die half-way through writing that step's checkpoint),
+// "rank-error" (an exception on the last MPI rank alone, before that step).
 // Without the variable nothing changes.
 #pragma once
 

@@ -4,7 +4,7 @@
 add_library(hvisim_parallel communicator.cpp domain_decomposition.cpp particle_record.cpp
             distributed_simulation.cpp)
 target_include_directories(hvisim_parallel PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hvisim_parallel PUBLIC hvisim_dem PRIVATE fmt::fmt hvisim_warnings)
+target_link_libraries(hvisim_parallel PUBLIC hvisim_dem PRIVATE hvisim_core fmt::fmt hvisim_warnings)
 if(HVISIM_HAS_MPI)
   target_link_libraries(hvisim_parallel PUBLIC MPI::MPI_CXX)
   target_compile_definitions(hvisim_parallel PUBLIC HVISIM_HAS_MPI)

@@ -165,7 +165,14 @@ std::vector<std::byte> Communicator::broadcast(std::vector<std::byte> bytes, int
   return bytes;
 }
 
+void Communicator::abort(int exit_code) const {
+  if (world_) MPI_Abort(MPI_COMM_WORLD, exit_code);
+  std::exit(exit_code);
+}
+
 #else  // a single process: every collective is the identity
+
+void Communicator::abort(int exit_code) const { std::exit(exit_code); }
 
 MpiSession::MpiSession(int&, char**&) {}
 MpiSession::~MpiSession() = default;

@@ -60,6 +60,11 @@ class Communicator {
   // Rank `root`'s bytes on every rank.
   std::vector<std::byte> broadcast(std::vector<std::byte> bytes, int root) const;
 
+  // Ends every rank with `exit_code` (MPI_Abort), for an error on one rank that the
+  // others cannot know of: they would otherwise wait in the next collective for ever.
+  // Not collective. On a single process: std::exit.
+  [[noreturn]] void abort(int exit_code) const;
+
  private:
   Communicator(bool world, int rank, int size) : world_(world), rank_(rank), size_(size) {}
   bool world_;  // MPI_COMM_WORLD; false: this process alone

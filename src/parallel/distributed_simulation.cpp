@@ -1,5 +1,6 @@
 #include "parallel/distributed_simulation.hpp"
 
+#include "core/fault_injection.hpp"
 #include "dem/deterministic_sum.hpp"
 #include "dem/verlet_drift.hpp"
 
@@ -262,6 +263,9 @@ void DistributedSimulation::refresh_ghosts() {
 }
 
 void DistributedSimulation::step(bool measure) {
+  // For the robustness tests: an error on the last rank alone, which the others cannot see.
+  if (comm_.rank() == comm_.size() - 1 && fault_requested("rank-error", steps_ + 1))
+    throw std::runtime_error(fmt::format("injected fault at step {} on rank {}", steps_ + 1, comm_.rank()));
   Clock::time_point t = Clock::now();
   const double local_max_v2 = open_kick_and_drift(local_, inverse_mass_, ghost_.data(), dt_s_);
   phase_times_.integration_s += lap(t);

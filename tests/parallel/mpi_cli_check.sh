@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `hvisim bench` on 2 MPI ranks ends in the same state as on one process, and reports
-# its decomposition; a command that does not run distributed refuses to start on 2 ranks.
+# its decomposition; a command that does not run distributed refuses to start on 2 ranks;
+# an error on one rank ends them all.
 # Usage: mpi_cli_check.sh HVISIM MPIEXEC PYTHON
 set -euo pipefail
 hvisim="$1" mpiexec="$2" python="$3"
@@ -25,4 +26,13 @@ set -e
 echo "$message"
 [ "$status" -ne 0 ] || { echo "FAIL: hvisim check on 2 ranks did not refuse"; exit 1; }
 grep -q "only \`hvisim bench\` runs distributed" <<<"$message" || { echo "FAIL: no explanation"; exit 1; }
+# An error on one rank ends every rank (MPI_Abort) instead of leaving the others
+# waiting in a collective: the run fails, within the test's time limit.
+set +e
+message="$(HVISIM_FAULT_INJECT=rank-error@5 timeout 120 "$mpiexec" -np 2 --oversubscribe "$hvisim" "${args[@]}" 2>&1 >/dev/null)"
+status=$?
+set -e
+grep "injected fault" <<<"$message" || true
+[ "$status" -ne 0 ] && [ "$status" -ne 124 ] || { echo "FAIL: exit $status after a fault on one rank"; exit 1; }
+grep -q "rank 1 of 2: injected fault at step 5" <<<"$message" || { echo "FAIL: the fault was not reported"; exit 1; }
 echo "ok"
