@@ -104,6 +104,27 @@ bool Communicator::any(bool value) const {
   return out != 0;
 }
 
+void Communicator::max(std::vector<double>& values) const {
+  if (!world_ || values.empty()) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, MPI_MAX,
+                      MPI_COMM_WORLD),
+        "MPI_Allreduce");
+}
+
+void Communicator::min(std::vector<double>& values) const {
+  if (!world_ || values.empty()) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, MPI_MIN,
+                      MPI_COMM_WORLD),
+        "MPI_Allreduce");
+}
+
+void Communicator::max(std::vector<std::uint8_t>& values) const {
+  if (!world_ || values.empty()) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_UINT8_T, MPI_MAX,
+                      MPI_COMM_WORLD),
+        "MPI_Allreduce");
+}
+
 RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   if (to_rank.size() != static_cast<std::size_t>(size_))
     throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");
@@ -184,6 +205,9 @@ std::uint64_t Communicator::sum(std::uint64_t value) const { return value; }
 std::int64_t Communicator::sum(std::int64_t value) const { return value; }
 double Communicator::sum(double value) const { return value; }
 bool Communicator::any(bool value) const { return value; }
+void Communicator::max(std::vector<double>&) const {}
+void Communicator::min(std::vector<double>&) const {}
+void Communicator::max(std::vector<std::uint8_t>&) const {}
 RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   if (to_rank.size() != 1)
     throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");

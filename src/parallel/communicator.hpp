@@ -49,6 +49,10 @@ class Communicator {
   std::int64_t sum(std::int64_t value) const;
   double sum(double value) const;  // for diagnostics (see above)
   bool any(bool value) const;
+  // Element-wise over ranks, in place (every rank passes the same length).
+  void max(std::vector<double>& values) const;
+  void min(std::vector<double>& values) const;
+  void max(std::vector<std::uint8_t>& values) const;
 
   // Sends to_rank[r] to rank r (to_rank.size() == size()) and returns what each rank
   // sent to this one (MPI_Alltoallv); the buffer to this rank itself is moved across.

@@ -65,8 +65,15 @@ struct GhostMotion {
 
 DistributedSimulation::DistributedSimulation(Communicator comm, const ParticleState& whole,
                                              const BondSlots& whole_bonds, InteractionTable table,
-                                             double dt_s, double skin_fraction)
-    : comm_(comm), table_(std::move(table)), dt_s_(dt_s), skin_m_(skin_fraction * table_.r0_m) {
+                                             double dt_s, double skin_fraction, std::int64_t steps_done,
+                                             std::uint64_t broken_slots)
+    : comm_(comm),
+      table_(std::move(table)),
+      dt_s_(dt_s),
+      skin_m_(skin_fraction * table_.r0_m),
+      measured_time_s_(static_cast<double>(steps_done) * dt_s),
+      steps_(steps_done),
+      broken_slots_(broken_slots) {
   table_.list_cutoff_m = table_.r0_m + skin_m_;
   double longest_bond_m = 0;
   for (double r : table_.failure_length_m) longest_bond_m = std::max(longest_bond_m, r);
@@ -87,7 +94,7 @@ DistributedSimulation::DistributedSimulation(Communicator comm, const ParticleSt
       owned.push_back(make_record(whole, bonds, ids, i));
   lay_out(owned);
   // The initial forces and energies, as Simulation's constructor computes them.
-  compute_forces(local_, bonds_, neighbors_, table_, 0.0, &energies_, ghost_.data());
+  compute_forces(local_, bonds_, neighbors_, table_, 0.0, &energies_, skip_.data());
 }
 
 void DistributedSimulation::owned_records(std::vector<ParticleRecord>& records) const {
@@ -203,7 +210,8 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
       }
     }
   }
-  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, ghost_.data());
+  flag_skipped();
+  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data());
   displacement_bound_m_ = 0;
 }
 
@@ -262,17 +270,104 @@ void DistributedSimulation::refresh_ghosts() {
   }
 }
 
+void DistributedSimulation::flag_skipped() {
+  skip_ = ghost_;
+  if (sleeping_bodies_.empty()) return;
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    if (std::find(sleeping_bodies_.begin(), sleeping_bodies_.end(), local_.body[i]) != sleeping_bodies_.end())
+      skip_[i] = 1;
+}
+
+std::vector<int> DistributedSimulation::let_untouched_bodies_sleep() {
+  const ParticleState& s = local_;
+  if (!sleeping_bodies_.empty()) return sleeping_bodies_;
+  int local_bodies = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) local_bodies = std::max(local_bodies, s.body[i] + 1);
+  const auto bodies = static_cast<std::size_t>(comm_.max(static_cast<double>(local_bodies)));
+  if (bodies == 0) return sleeping_bodies_;
+  // Per body over the owned particles, then over ranks: moving (max of flags) and the box.
+  std::vector<std::uint8_t> moving(bodies, 0);
+  std::vector<double> lo(3 * bodies, kInfinity), minus_hi(3 * bodies, kInfinity);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (ghost_[i]) continue;
+    const auto b = static_cast<std::size_t>(s.body[i]);
+    const bool still = s.vx_m_per_s[i] == 0 && s.vy_m_per_s[i] == 0 && s.vz_m_per_s[i] == 0 &&
+                       s.x_m[i] == s.x0_m[i] && s.y_m[i] == s.y0_m[i] && s.z_m[i] == s.z0_m[i];
+    if (!still) moving[b] = 1;
+    const double p[3] = {s.x_m[i], s.y_m[i], s.z_m[i]};
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[3 * b + a] = std::min(lo[3 * b + a], p[a]);
+      minus_hi[3 * b + a] = std::min(minus_hi[3 * b + a], -p[a]);
+    }
+  }
+  comm_.max(moving);
+  comm_.min(lo);
+  comm_.min(minus_hi);
+  std::vector<DomainBox> box(bodies);
+  for (std::size_t b = 0; b < bodies; ++b)
+    for (std::size_t a = 0; a < 3; ++a) {
+      box[b].lo[a] = lo[3 * b + a];
+      box[b].hi[a] = -minus_hi[3 * b + a];
+    }
+  // A body at rest sleeps unless a particle of another body is within the wake distance.
+  const double reach2 = wake_distance_m() * wake_distance_m();
+  std::vector<std::uint8_t> near(bodies, 0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (ghost_[i]) continue;
+    for (std::size_t b = 0; b < bodies; ++b)
+      if (static_cast<int>(b) != s.body[i] && !moving[b] &&
+          box[b].distance_squared(s.x_m[i], s.y_m[i], s.z_m[i]) < reach2)
+        near[b] = 1;
+  }
+  comm_.max(near);
+  for (std::size_t b = 0; b < bodies; ++b) {
+    if (moving[b] || near[b]) continue;
+    sleeping_bodies_.push_back(static_cast<int>(b));
+    sleeping_boxes_.push_back(box[b]);
+  }
+  if (sleeping_bodies_.empty()) return sleeping_bodies_;
+  // Forces and energies as the stepping will see them: zero on the sleepers.
+  flag_skipped();
+  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data());
+  displacement_bound_m_ = 0;
+  compute_forces(local_, bonds_, neighbors_, table_, 0.0, &energies_, skip_.data());
+  return sleeping_bodies_;
+}
+
+bool DistributedSimulation::wake_reached_bodies() {
+  const ParticleState& s = local_;
+  const std::size_t count = sleeping_bodies_.size();
+  const double reach2 = wake_distance_m() * wake_distance_m();
+  std::vector<std::uint8_t> reached(count, 0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (skip_[i]) continue;  // ghosts (their owners check them) and sleepers
+    for (std::size_t k = 0; k < count; ++k)
+      if (sleeping_boxes_[k].distance_squared(s.x_m[i], s.y_m[i], s.z_m[i]) < reach2) reached[k] = 1;
+  }
+  comm_.max(reached);
+  bool woke = false;
+  for (std::size_t k = count; k-- > 0;) {
+    if (!reached[k]) continue;
+    sleeping_bodies_.erase(sleeping_bodies_.begin() + static_cast<std::ptrdiff_t>(k));
+    sleeping_boxes_.erase(sleeping_boxes_.begin() + static_cast<std::ptrdiff_t>(k));
+    woke = true;
+  }
+  if (woke) flag_skipped();
+  return woke;
+}
+
 void DistributedSimulation::step(bool measure) {
   // For the robustness tests: an error on the last rank alone, which the others cannot see.
   if (comm_.rank() == comm_.size() - 1 && fault_requested("rank-error", steps_ + 1))
     throw std::runtime_error(fmt::format("injected fault at step {} on rank {}", steps_ + 1, comm_.rank()));
   Clock::time_point t = Clock::now();
-  const double local_max_v2 = open_kick_and_drift(local_, inverse_mass_, ghost_.data(), dt_s_);
+  const double local_max_v2 = open_kick_and_drift(local_, inverse_mass_, skip_.data(), dt_s_);
   phase_times_.integration_s += lap(t);
   const double max_v2 = comm_.max(local_max_v2);
-  phase_times_.reductions_s += lap(t);
   displacement_bound_m_ += dt_s_ * std::sqrt(max_v2);
-  if (displacement_bound_m_ > 0.5 * skin_m_) {
+  const bool woke = !sleeping_bodies_.empty() && wake_reached_bodies();
+  phase_times_.reductions_s += lap(t);
+  if (displacement_bound_m_ > 0.5 * skin_m_ || woke) {
     redistribute();  // resets the bound
     phase_times_.redistribution_s += lap(t);
   } else {
@@ -280,7 +375,7 @@ void DistributedSimulation::step(bool measure) {
     phase_times_.ghost_refresh_s += lap(t);
   }
   const ForcePassStats stats = compute_forces(local_, bonds_, neighbors_, table_, 0.5 * dt_s_,
-                                              measure ? &energies_ : nullptr, ghost_.data());
+                                              measure ? &energies_ : nullptr, skip_.data());
   phase_times_.forces_s += lap(t);
   broken_slots_ += comm_.sum(stats.cleared_slots);
   phase_times_.reductions_s += lap(t);

@@ -30,10 +30,9 @@
 // the next rebuild: their slot is left empty on this rank). So
 //   halo = max(r0 + skin, r_fail + skin)   over the materials' failure lengths.
 //
-// Not yet here (docs/ARCHITECTURE.md, Distributed runs): sleeping bodies, load
-// rebalancing (the domains are cut once, from the initial positions), parallel
-// output; the energy audit is a sum over ranks whose last bits depend on the rank
-// count (the state does not).
+// Not yet here (docs/ARCHITECTURE.md, Distributed runs): load rebalancing (the domains are cut once, from the
+// initial positions), parallel output; the energy audit is a sum over ranks whose last bits depend on the
+// rank count (the state does not).
 #pragma once
 
 #include "dem/bond_slots.hpp"
@@ -65,8 +64,19 @@ class DistributedSimulation {
  public:
   // Collective. Every rank passes the same whole initial system (built the same way
   // on each rank, e.g. by build_system) and keeps the particles of its own domain.
+  // A resumed run passes the checkpoint's step count and cleared slots (as Simulation's
+  // resuming constructor).
   DistributedSimulation(Communicator comm, const ParticleState& whole, const BondSlots& whole_bonds,
-                        InteractionTable table, double dt_s, double skin_fraction);
+                        InteractionTable table, double dt_s, double skin_fraction,
+                        std::int64_t steps_done = 0, std::uint64_t broken_slots = 0);
+
+  // Collective. Sleeping bodies, decided and woken exactly as Simulation does
+  // (simulation.hpp), from global reductions: a body sleeps if all its particles, on
+  // every rank, are at rest at their lattice sites and no other body's particle is
+  // within the wake distance of its bounding box.
+  std::vector<int> let_untouched_bodies_sleep();
+  const std::vector<int>& sleeping_bodies() const { return sleeping_bodies_; }
+  double wake_distance_m() const { return table_.list_cutoff_m + skin_m_; }
 
   // Collective. One velocity-Verlet step (as Simulation::step).
   void step(bool measure);
@@ -102,6 +112,8 @@ class DistributedSimulation {
   void lay_out(std::vector<ParticleRecord>& owned);
   void redistribute();
   void refresh_ghosts();
+  bool wake_reached_bodies();  // collective; true if a body woke
+  void flag_skipped();         // skip_ from ghost_ and the sleeping bodies
 
   Communicator comm_;
   InteractionTable table_;
@@ -110,6 +122,9 @@ class DistributedSimulation {
   BondSlots bonds_;                        // local indices; ghosts have no slots
   std::vector<std::uint64_t> partner_id_;  // kMaxBondsPerParticle per local particle (ghosts: none)
   std::vector<std::uint8_t> ghost_;        // 1: a copy of another rank's particle
+  std::vector<std::uint8_t> skip_;         // 1: a ghost or asleep (not drifted, listed or evaluated)
+  std::vector<int> sleeping_bodies_;
+  std::vector<DomainBox> sleeping_boxes_;  // bounding box of each sleeping body
   std::size_t owned_ = 0;
   std::vector<std::vector<std::uint32_t>> ghosts_sent_;      // per rank: local indices sent as ghosts
   std::vector<std::vector<std::uint32_t>> ghosts_received_;  // per rank: local indices of its ghosts here

@@ -14,15 +14,7 @@
 namespace hvisim {
 namespace {
 
-// A 1.6 mm sphere at 6 km/s through a 0.4 mm bumper onto a rear wall 2 mm behind it.
-Scenario tiny_whipple() {
-  Scenario s = testing::sphere_on_plate(1.6e-3, 0.4e-3, 4e-3, 6000, 0.2e-3, 0.8e-6);
-  PlateSpec wall = s.plates[0];
-  wall.width_m = 6e-3;
-  wall.gap_m = 2e-3;
-  s.plates.push_back(wall);
-  return s;
-}
+using testing::tiny_whipple;
 
 struct ImpactRun {
   std::string checksum;

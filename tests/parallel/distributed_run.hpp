@@ -9,7 +9,9 @@
 
 #include "../support/test_scenarios.hpp"
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace hvisim::testing {
 
@@ -20,6 +22,8 @@ struct ComparedRuns {
   std::size_t redistributions = 0;
   std::size_t ghosts = 0;  // on this rank at the end
   double imbalance = 1;
+  std::vector<int> serial_sleeping, distributed_sleeping;      // bodies asleep at the start
+  std::int64_t serial_woke_at = -1, distributed_woke_at = -1;  // step after which none sleeps (-1: never)
 };
 
 // A 1.6 mm sphere into a 0.4 mm plate at 4 km/s (r0 = 0.2 mm, about 2,600 particles):
@@ -30,7 +34,10 @@ inline Scenario small_impact(BondModel bond) {
   return s;
 }
 
-inline ComparedRuns run_both(const Scenario& scenario, int steps, parallel::Communicator comm) {
+// Runs `steps` steps, or to the scenario's end time if steps = 0; with `sleep`, both
+// engines first let untouched bodies sleep.
+inline ComparedRuns run_both(const Scenario& scenario, int steps, parallel::Communicator comm,
+                             bool sleep = false) {
   BuiltSystem sys = build_system(scenario);
   const TimeStepChoice dt = choose_time_step(sys.table, scenario.projectile.speed_m_per_s,
                                              scenario.model.dt_safety, scenario.model.max_step_fraction);
@@ -39,10 +46,19 @@ inline ComparedRuns run_both(const Scenario& scenario, int steps, parallel::Comm
                                               scenario.model.skin_fraction);
   Simulation serial(std::move(sys.state), std::move(sys.bonds), sys.table, dt.dt_s,
                     scenario.model.skin_fraction);
+  if (sleep) {
+    out.serial_sleeping = serial.let_untouched_bodies_sleep();
+    out.distributed_sleeping = distributed.let_untouched_bodies_sleep();
+  }
+  if (steps == 0) steps = static_cast<int>(std::ceil(scenario.run.end_time_s / dt.dt_s));
   for (int step = 1; step <= steps; ++step) {
     const bool measure = step == steps;
+    const bool serial_slept = !serial.sleeping_bodies().empty();
+    const bool distributed_slept = !distributed.sleeping_bodies().empty();
     serial.step(measure);
     distributed.step(measure);
+    if (serial_slept && serial.sleeping_bodies().empty()) out.serial_woke_at = step;
+    if (distributed_slept && distributed.sleeping_bodies().empty()) out.distributed_woke_at = step;
   }
   out.serial_checksum = state_checksum(serial.state());
   out.serial_broken = serial.bonds_broken();

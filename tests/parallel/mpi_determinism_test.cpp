@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <vector>
 
 namespace hvisim {
 namespace {
@@ -29,6 +30,21 @@ void expect_same_as_one_process(BondModel bond) {
   EXPECT_NEAR(r.distributed_audit.total_J, r.serial_audit.total_J, 1e-12 * std::abs(r.serial_audit.total_J));
   EXPECT_NEAR(r.distributed_audit.pz_kg_m_per_s, r.serial_audit.pz_kg_m_per_s,
               1e-12 * std::abs(r.serial_audit.pz_kg_m_per_s));
+}
+
+TEST(Mpi, WhippleWithASleepingRearWallIsBitwiseTheSingleProcessRun) {
+  const parallel::Communicator world = parallel::Communicator::world();
+  Scenario s = testing::tiny_whipple();
+  s.run.end_time_s = 0.6e-6;  // the debris reaches the rear wall at about 0.45 us
+  const testing::ComparedRuns r = testing::run_both(s, 0, world, true);
+  EXPECT_EQ(r.serial_sleeping, std::vector<int>{2});
+  EXPECT_EQ(r.distributed_sleeping, r.serial_sleeping);
+  EXPECT_GT(r.serial_woke_at, 0);
+  EXPECT_EQ(r.distributed_woke_at, r.serial_woke_at);
+  if (world.rank() == 0) {
+    EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+  }
+  EXPECT_EQ(r.distributed_broken, r.serial_broken);
 }
 
 TEST(Mpi, BrittleImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::brittle); }
