@@ -156,6 +156,38 @@ RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   return from_rank;
 }
 
+RankBuffers Communicator::exchange(RankBuffers to_rank, const std::vector<std::size_t>& expected) const {
+  const auto ranks = static_cast<std::size_t>(size_);
+  if (to_rank.size() != ranks || expected.size() != ranks)
+    throw std::invalid_argument("Communicator::exchange: one buffer and one size per rank expected");
+  if (!world_) return to_rank;
+  constexpr int kTag = 17;
+  RankBuffers from_rank(ranks);
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * ranks);
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (static_cast<int>(r) == rank_) {
+      from_rank[r] = std::move(to_rank[r]);
+      continue;
+    }
+    if (expected[r] == 0) continue;
+    from_rank[r].resize(expected[r]);
+    requests.emplace_back();
+    check(MPI_Irecv(from_rank[r].data(), as_count(expected[r]), MPI_BYTE, static_cast<int>(r), kTag,
+                    MPI_COMM_WORLD, &requests.back()),
+          "MPI_Irecv");
+  }
+  for (std::size_t r = 0; r < ranks; ++r) {
+    if (static_cast<int>(r) == rank_ || to_rank[r].empty()) continue;
+    requests.emplace_back();
+    check(MPI_Isend(to_rank[r].data(), as_count(to_rank[r].size()), MPI_BYTE, static_cast<int>(r), kTag,
+                    MPI_COMM_WORLD, &requests.back()),
+          "MPI_Isend");
+  }
+  check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+  return from_rank;
+}
+
 RankBuffers Communicator::gather(std::vector<std::byte> bytes, int root) const {
   if (!world_) return RankBuffers{std::move(bytes)};
   const int count = as_count(bytes.size());
@@ -212,6 +244,9 @@ RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   if (to_rank.size() != 1)
     throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");
   return to_rank;
+}
+RankBuffers Communicator::exchange(RankBuffers to_rank, const std::vector<std::size_t>&) const {
+  return exchange(std::move(to_rank));
 }
 RankBuffers Communicator::gather(std::vector<std::byte> bytes, int) const {
   return RankBuffers{std::move(bytes)};

@@ -58,6 +58,11 @@ class Communicator {
   // sent to this one (MPI_Alltoallv); the buffer to this rank itself is moved across.
   RankBuffers exchange(RankBuffers to_rank) const;
 
+  // The same when each rank already knows how many bytes it gets from each other rank
+  // (expected[r]): point-to-point messages between the ranks that have something to
+  // send, no collective (the ghost refresh of every step).
+  RankBuffers exchange(RankBuffers to_rank, const std::vector<std::size_t>& expected) const;
+
   // Every rank's bytes on rank `root`, in rank order (other ranks get an empty list).
   RankBuffers gather(std::vector<std::byte> bytes, int root) const;
 

@@ -255,7 +255,9 @@ void DistributedSimulation::refresh_ghosts() {
       motion.push_back({{s.x_m[i], s.y_m[i], s.z_m[i]}, {s.vx_m_per_s[i], s.vy_m_per_s[i], s.vz_m_per_s[i]}});
     out[r] = to_bytes(motion);
   }
-  const RankBuffers in = comm_.exchange(std::move(out));
+  std::vector<std::size_t> expected(ranks);
+  for (std::size_t r = 0; r < ranks; ++r) expected[r] = ghosts_received_[r].size() * sizeof(GhostMotion);
+  const RankBuffers in = comm_.exchange(std::move(out), expected);
   for (std::size_t r = 0; r < ranks; ++r) {
     const std::vector<GhostMotion> motion = from_bytes<GhostMotion>(in[r]);
     if (motion.size() != ghosts_received_[r].size())
