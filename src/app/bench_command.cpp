@@ -50,7 +50,8 @@ nlohmann::ordered_json to_json(const BenchResult& r) {
                         {"ghosts_per_owned", r.ghosts_per_owned},
                         {"communication_s", r.communication_s},
                         {"reductions_s", r.reductions_s},
-                        {"redistributions", r.redistributions}};
+                        {"redistributions", r.redistributions},
+                        {"rebalances", r.rebalances}};
   return j;
 }
 
@@ -69,8 +70,9 @@ void print_distributed_table(const BenchResult& r) {
              share(r.communication_s), r.redistributions);
   fmt::print("           reductions      {:8.3f} s  {:5.1f} %  (includes waiting for slower ranks)\n",
              r.reductions_s, share(r.reductions_s));
-  fmt::print("domains    imbalance {:.3f} (largest / mean owned), {:.3f} ghosts per particle\n", r.imbalance,
-             r.ghosts_per_owned);
+  fmt::print(
+      "domains    imbalance {:.3f} (largest / mean owned), {:.3f} ghosts per particle, {} rebalances\n",
+      r.imbalance, r.ghosts_per_owned, r.rebalances);
   fmt::print(
       "memory     {:.0f} bytes/particle peak resident growth, all ranks (each builds the whole scene)\n",
       r.bytes_per_particle);

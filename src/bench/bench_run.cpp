@@ -118,6 +118,7 @@ BenchResult run_bench_distributed(const BenchOptions& o, const parallel::Communi
   r.energy_drift = start.total_J != 0 ? std::abs(end.total_J - start.total_J) / std::abs(start.total_J) : 0.0;
   r.bonds_broken = sim.bonds_broken();
   r.redistributions = sim.redistributions();
+  r.rebalances = sim.rebalances();
   r.neighbor_builds = sim.redistributions() + 1;
   r.contacts_per_particle =
       per_particle(static_cast<double>(comm.sum(static_cast<std::uint64_t>(sim.contact_entries()))), n);

@@ -53,6 +53,7 @@ struct BenchResult {
   double communication_s = 0;   // ghost refreshes and redistributions (slowest rank)
   double reductions_s = 0;      // waiting in global reductions (slowest rank; shows imbalance)
   std::size_t redistributions = 0;
+  std::size_t rebalances = 0;  // new domains cut (parallel/distributed_simulation.hpp, load balance)
 };
 
 BenchResult run_bench(const BenchOptions& options);

@@ -215,9 +215,41 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
   displacement_bound_m_ = 0;
 }
 
+void DistributedSimulation::rebalance() {
+  // Every rank gets every particle's position and id (40 bytes each) and cuts the same
+  // domains from them: simple, and O(N) memory per rank while it lasts [ours; a
+  // distributed bisection by sampled medians would replace it for very large N].
+  struct Point {
+    std::uint64_t id;
+    double x, y, z;
+  };
+  std::vector<Point> mine;
+  mine.reserve(owned_);
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    if (!ghost_[i]) mine.push_back({local_.id[i], local_.x_m[i], local_.y_m[i], local_.z_m[i]});
+  std::vector<std::byte> all;
+  for (const auto& part : comm_.gather(to_bytes(mine), 0)) all.insert(all.end(), part.begin(), part.end());
+  const std::vector<Point> points = from_bytes<Point>(comm_.broadcast(std::move(all), 0));
+  ParticleState positions;
+  positions.id.resize(points.size());
+  positions.x_m.resize(points.size());
+  positions.y_m.resize(points.size());
+  positions.z_m.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    positions.id[k] = points[k].id;
+    positions.x_m[k] = points[k].x;
+    positions.y_m[k] = points[k].y;
+    positions.z_m[k] = points[k].z;
+  }
+  boxes_ = bisect_domains(positions, comm_.size());
+  ++rebalances_;
+}
+
 void DistributedSimulation::redistribute() {
   const auto ranks = static_cast<std::size_t>(comm_.size());
   const auto me = static_cast<std::size_t>(comm_.rank());
+  imbalance_seen_ = imbalance();
+  if (ranks > 1 && imbalance_seen_ > rebalance_threshold_) rebalance();
   // The records of the particles that stay are compacted to the front of records_.
   std::vector<ParticleRecord>& stay = records_;
   owned_records(stay);

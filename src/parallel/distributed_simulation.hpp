@@ -100,6 +100,16 @@ class DistributedSimulation {
   std::uint64_t broken_slots() const { return broken_slots_; }
   std::uint64_t bonds_broken() const { return broken_slots_ / 2; }
   std::size_t redistributions() const { return redistributions_; }
+
+  // Load balance [ours]: at a redistribution, if the largest rank owns more than
+  // `threshold` times the mean (default kDefaultRebalanceThreshold), the domains are
+  // cut anew by bisection of the current positions before the particles move to their
+  // owners. The state's bits do not depend on the domains, only the speed does.
+  static constexpr double kDefaultRebalanceThreshold = 1.2;
+  void set_rebalance_threshold(double threshold) { rebalance_threshold_ = threshold; }
+  std::size_t rebalances() const { return rebalances_; }
+  // Largest over mean owned count at the last redistribution, before any rebalance.
+  double imbalance_seen() const { return imbalance_seen_; }
   const Communicator& communicator() const { return comm_; }
   const DistributedPhaseTimes& phase_times() const { return phase_times_; }
   // This rank's neighbour-list entries (owned particles' contacts) and bond-slot partners.
@@ -111,6 +121,7 @@ class DistributedSimulation {
   // partners as local indices, the neighbour list.
   void lay_out(std::vector<ParticleRecord>& owned);
   void redistribute();
+  void rebalance();  // collective: new domains from the current positions
   void refresh_ghosts();
   bool wake_reached_bodies();  // collective; true if a body woke
   void flag_skipped();         // skip_ from ghost_ and the sleeping bodies
@@ -140,6 +151,9 @@ class DistributedSimulation {
   std::int64_t steps_ = 0;
   std::uint64_t broken_slots_ = 0;
   std::size_t redistributions_ = 0;
+  std::size_t rebalances_ = 0;
+  double rebalance_threshold_ = kDefaultRebalanceThreshold;
+  double imbalance_seen_ = 1;
   DistributedPhaseTimes phase_times_;
   IdIndex index_of_id_;                                   // local particles' ids -> local indices
   std::vector<ParticleRecord> records_, record_scratch_;  // redistribution buffers, kept between calls

@@ -20,6 +20,7 @@ struct ComparedRuns {
   std::uint64_t serial_broken = 0, distributed_broken = 0;
   EnergyAudit serial_audit, distributed_audit;
   std::size_t redistributions = 0;
+  std::size_t rebalances = 0;
   std::size_t ghosts = 0;  // on this rank at the end
   double imbalance = 1;
   std::vector<int> serial_sleeping, distributed_sleeping;      // bodies asleep at the start
@@ -36,14 +37,16 @@ inline Scenario small_impact(BondModel bond) {
 
 // Runs `steps` steps, or to the scenario's end time if steps = 0; with `sleep`, both
 // engines first let untouched bodies sleep.
-inline ComparedRuns run_both(const Scenario& scenario, int steps, parallel::Communicator comm,
-                             bool sleep = false) {
+inline ComparedRuns run_both(
+    const Scenario& scenario, int steps, parallel::Communicator comm, bool sleep = false,
+    double rebalance_threshold = parallel::DistributedSimulation::kDefaultRebalanceThreshold) {
   BuiltSystem sys = build_system(scenario);
   const TimeStepChoice dt = choose_time_step(sys.table, scenario.projectile.speed_m_per_s,
                                              scenario.model.dt_safety, scenario.model.max_step_fraction);
   ComparedRuns out;
   parallel::DistributedSimulation distributed(comm, sys.state, sys.bonds, sys.table, dt.dt_s,
                                               scenario.model.skin_fraction);
+  distributed.set_rebalance_threshold(rebalance_threshold);
   Simulation serial(std::move(sys.state), std::move(sys.bonds), sys.table, dt.dt_s,
                     scenario.model.skin_fraction);
   if (sleep) {
@@ -66,6 +69,7 @@ inline ComparedRuns run_both(const Scenario& scenario, int steps, parallel::Comm
   out.distributed_audit = distributed.audit();
   out.distributed_broken = distributed.bonds_broken();
   out.redistributions = distributed.redistributions();
+  out.rebalances = distributed.rebalances();
   out.ghosts = distributed.ghost_count();
   out.imbalance = distributed.imbalance();
   const parallel::AssembledSystem whole = distributed.gather();

@@ -47,6 +47,23 @@ TEST(Mpi, WhippleWithASleepingRearWallIsBitwiseTheSingleProcessRun) {
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
 }
 
+TEST(Mpi, RebalancingAtEveryRedistributionChangesNoBit) {
+  const parallel::Communicator world = parallel::Communicator::world();
+  // Threshold 1: new domains at every redistribution (any imbalance exceeds it).
+  const testing::ComparedRuns r =
+      testing::run_both(testing::small_impact(BondModel::brittle), 300, world, false, 1.0);
+  if (world.size() > 1) {
+    EXPECT_EQ(r.rebalances, r.redistributions);
+  } else {
+    EXPECT_EQ(r.rebalances, 0u);  // nothing to balance on one rank
+  }
+  EXPECT_LT(r.imbalance, 1.3);
+  if (world.rank() == 0) {
+    EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+  }
+  EXPECT_EQ(r.distributed_broken, r.serial_broken);
+}
+
 TEST(Mpi, BrittleImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::brittle); }
 TEST(Mpi, DuctileImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::ductile); }
 
