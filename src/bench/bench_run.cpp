@@ -15,6 +15,17 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 double per_particle(double total, std::size_t n) { return n ? total / static_cast<double>(n) : 0.0; }
 
+// The scene of the options, with its name, description and time step noted in r.
+BenchScene build_scene(const BenchOptions& o, BenchResult& r) {
+  BenchScene scene = make_bench_scene(o.scene, o.particles, o.bonds);
+  r.scene = scene.name;
+  r.description = scene.description;
+  r.dt_s = scene.dt_s;
+  r.steps = o.steps;
+  r.threads = omp_get_max_threads();
+  return scene;
+}
+
 }  // namespace
 
 BenchResult run_bench(const BenchOptions& o) {
@@ -23,17 +34,12 @@ BenchResult run_bench(const BenchOptions& o) {
 
   BenchResult r;
   const Clock::time_point setup_start = Clock::now();
-  BenchScene scene = make_bench_scene(o.scene, o.particles, o.bonds);
-  r.scene = scene.name;
-  r.description = scene.description;
-  r.dt_s = scene.dt_s;
+  BenchScene scene = build_scene(o, r);
   Simulation sim(std::move(scene.particles.state), std::move(scene.particles.bonds), scene.table, scene.dt_s,
                  scene.skin_fraction);
   r.setup_s = seconds_since(setup_start);
   const std::size_t n = sim.state().size();
   r.particles = n;
-  r.steps = o.steps;
-  r.threads = omp_get_max_threads();
   const EnergyAudit start = sim.audit();
   r.bonds_per_particle_start = per_particle(2.0 * static_cast<double>(start.bonds_intact), n);
   const PhaseTimes setup_phases = sim.phase_times();
@@ -81,18 +87,13 @@ BenchResult run_bench_distributed(const BenchOptions& o, const parallel::Communi
 
   BenchResult r;
   const Clock::time_point setup_start = Clock::now();
-  BenchScene scene = make_bench_scene(o.scene, o.particles, o.bonds);
-  r.scene = scene.name;
-  r.description = scene.description;
-  r.dt_s = scene.dt_s;
+  BenchScene scene = build_scene(o, r);
   const std::size_t n = scene.particles.state.size();
   parallel::DistributedSimulation sim(comm, scene.particles.state, scene.particles.bonds, scene.table,
                                       scene.dt_s, scene.skin_fraction);
   scene = BenchScene{};  // every rank built the whole scene; keep only its part
   r.setup_s = comm.max(seconds_since(setup_start));
   r.particles = n;
-  r.steps = o.steps;
-  r.threads = omp_get_max_threads();
   r.ranks = comm.size();
   const EnergyAudit start = sim.audit();
   r.bonds_per_particle_start = per_particle(2.0 * static_cast<double>(start.bonds_intact), n);

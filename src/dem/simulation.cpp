@@ -2,6 +2,7 @@
 
 #include "dem/deterministic_sum.hpp"
 #include "dem/verlet_drift.hpp"
+#include "geometry/axis_box.hpp"
 
 #include <fmt/format.h>
 #include <algorithm>
@@ -47,16 +48,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Squared distance from a point to an axis-aligned box (0 inside).
-double box_distance_squared(const double lo[3], const double hi[3], double x, double y, double z) {
-  const double p[3] = {x, y, z};
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
-    d2 += d * d;
-  }
-  return d2;
-}
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 }  // namespace

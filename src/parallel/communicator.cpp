@@ -30,6 +30,14 @@ int as_count(std::size_t bytes) {
   return static_cast<int>(bytes);
 }
 
+// One value reduced over all ranks.
+template <class T>
+T all_reduce(T value, MPI_Datatype type, MPI_Op op) {
+  T out{};
+  check(MPI_Allreduce(&value, &out, 1, type, op, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
 }  // namespace
 
 MpiSession::MpiSession(int& argc, char**& argv) {
@@ -63,38 +71,23 @@ Communicator Communicator::world() {
 }
 
 double Communicator::max(double value) const {
-  if (!world_) return value;
-  double out = 0;
-  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
-  return out;
+  return world_ ? all_reduce(value, MPI_DOUBLE, MPI_MAX) : value;
 }
 
 double Communicator::min(double value) const {
-  if (!world_) return value;
-  double out = 0;
-  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD), "MPI_Allreduce");
-  return out;
+  return world_ ? all_reduce(value, MPI_DOUBLE, MPI_MIN) : value;
 }
 
 std::uint64_t Communicator::sum(std::uint64_t value) const {
-  if (!world_) return value;
-  std::uint64_t out = 0;
-  check(MPI_Allreduce(&value, &out, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-  return out;
+  return world_ ? all_reduce(value, MPI_UINT64_T, MPI_SUM) : value;
 }
 
 std::int64_t Communicator::sum(std::int64_t value) const {
-  if (!world_) return value;
-  std::int64_t out = 0;
-  check(MPI_Allreduce(&value, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-  return out;
+  return world_ ? all_reduce(value, MPI_INT64_T, MPI_SUM) : value;
 }
 
 double Communicator::sum(double value) const {
-  if (!world_) return value;
-  double out = 0;
-  check(MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-  return out;
+  return world_ ? all_reduce(value, MPI_DOUBLE, MPI_SUM) : value;
 }
 
 bool Communicator::any(bool value) const {

@@ -170,15 +170,7 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
     }
     const ParticleRecord& r = owned[e.k];
     local_of_owned[e.k] = static_cast<std::uint32_t>(i);
-    s.id[i] = r.id;
-    s.x_m[i] = r.x[0], s.y_m[i] = r.x[1], s.z_m[i] = r.x[2];
-    s.vx_m_per_s[i] = r.v[0], s.vy_m_per_s[i] = r.v[1], s.vz_m_per_s[i] = r.v[2];
-    s.fx_N[i] = r.f[0], s.fy_N[i] = r.f[1], s.fz_N[i] = r.f[2];
-    s.x0_m[i] = r.x0[0], s.y0_m[i] = r.x0[1], s.z0_m[i] = r.x0[2];
-    s.broken_energy_J[i] = r.broken_energy_J;
-    s.body[i] = r.body;
-    s.material[i] = r.material;
-    s.fixed[i] = r.fixed;
+    store_particle(r, s, i);
     bonds_.intact_mask[i] = r.intact_mask;
     std::copy(r.partner_id, r.partner_id + kMaxBondsPerParticle,
               partner_id_.begin() + static_cast<std::ptrdiff_t>(i * kMaxBondsPerParticle));

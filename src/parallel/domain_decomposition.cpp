@@ -1,5 +1,7 @@
 #include "parallel/domain_decomposition.hpp"
 
+#include "geometry/axis_box.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -86,13 +88,7 @@ void bisect(const ParticleState& s, std::vector<std::uint32_t>& members, std::si
 }  // namespace
 
 double DomainBox::distance_squared(double x, double y, double z) const {
-  const double p[3] = {x, y, z};
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
-    d2 += d * d;
-  }
-  return d2;
+  return box_distance_squared(lo, hi, x, y, z);
 }
 
 std::vector<DomainBox> bisect_domains(const ParticleState& s, int ranks) {

@@ -30,6 +30,18 @@ ParticleRecord make_record(const ParticleState& s, const BondSlots& bonds,
   return r;
 }
 
+void store_particle(const ParticleRecord& r, ParticleState& s, std::size_t i) {
+  s.id[i] = r.id;
+  s.x_m[i] = r.x[0], s.y_m[i] = r.x[1], s.z_m[i] = r.x[2];
+  s.vx_m_per_s[i] = r.v[0], s.vy_m_per_s[i] = r.v[1], s.vz_m_per_s[i] = r.v[2];
+  s.fx_N[i] = r.f[0], s.fy_N[i] = r.f[1], s.fz_N[i] = r.f[2];
+  s.x0_m[i] = r.x0[0], s.y0_m[i] = r.x0[1], s.z0_m[i] = r.x0[2];
+  s.broken_energy_J[i] = r.broken_energy_J;
+  s.body[i] = r.body;
+  s.material[i] = r.material;
+  s.fixed[i] = r.fixed;
+}
+
 std::vector<std::uint64_t> partner_ids_of(const ParticleState& s, const BondSlots& bonds) {
   std::vector<std::uint64_t> ids(bonds.partner.size(), kNoPartnerId);
   for (std::size_t k = 0; k < ids.size(); ++k)
@@ -58,15 +70,7 @@ AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic) {
   };
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleRecord& r = records[i];
-    s.id[i] = r.id;
-    s.x_m[i] = r.x[0], s.y_m[i] = r.x[1], s.z_m[i] = r.x[2];
-    s.vx_m_per_s[i] = r.v[0], s.vy_m_per_s[i] = r.v[1], s.vz_m_per_s[i] = r.v[2];
-    s.fx_N[i] = r.f[0], s.fy_N[i] = r.f[1], s.fz_N[i] = r.f[2];
-    s.x0_m[i] = r.x0[0], s.y0_m[i] = r.x0[1], s.z0_m[i] = r.x0[2];
-    s.broken_energy_J[i] = r.broken_energy_J;
-    s.body[i] = r.body;
-    s.material[i] = r.material;
-    s.fixed[i] = r.fixed;
+    store_particle(r, s, i);
     out.bonds.intact_mask[i] = r.intact_mask;
     std::uint32_t* slot = out.bonds.of(i);
     for (int b = 0; b < kMaxBondsPerParticle; ++b) {

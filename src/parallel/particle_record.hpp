@@ -44,6 +44,10 @@ struct GhostRecord {
 ParticleRecord make_record(const ParticleState& state, const BondSlots& bonds,
                            const std::vector<std::uint64_t>& partner_ids, std::size_t i);
 
+// Writes the record's particle (motion, original position, body, material, energy
+// tally) into storage index i of `state`; the bonds are left to the caller.
+void store_particle(const ParticleRecord& record, ParticleState& state, std::size_t i);
+
 // The partners' ids of every slot of a single-process system (its storage indices mapped to ids).
 std::vector<std::uint64_t> partner_ids_of(const ParticleState& state, const BondSlots& bonds);
 
