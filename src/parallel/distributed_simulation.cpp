@@ -208,7 +208,7 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
 }
 
 void DistributedSimulation::rebalance() {
-  // Every rank gets every particle's position and id (40 bytes each) and cuts the same
+  // Every rank gets every particle's position and id (32 bytes each) and cuts the same
   // domains from them: simple, and O(N) memory per rank while it lasts [ours; a
   // distributed bisection by sampled medians would replace it for very large N].
   struct Point {
