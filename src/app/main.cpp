@@ -166,12 +166,12 @@ int main(int argc, char** argv) {
     app.exit(e);
     return kExitBadInput;
   }
-  // Distributed so far: the engine and its benchmark (docs/ARCHITECTURE.md, Distributed runs).
+  // Distributed: a run and the benchmark (docs/ARCHITECTURE.md, Distributed runs).
   const parallel::Communicator world = parallel::Communicator::world();
-  if (world.size() > 1 && !*bench_cmd) {
+  if (world.size() > 1 && !*bench_cmd && !*run_cmd) {
     if (world.rank() == 0)
       fmt::print(stderr,
-                 "hvisim: started on {} MPI ranks, but only `hvisim bench` runs distributed in this version; "
+                 "hvisim: started on {} MPI ranks, but only `hvisim run` and `hvisim bench` run distributed; "
                  "run the other commands as a single process (threads: -j)\n",
                  world.size());
     return kExitBadInput;

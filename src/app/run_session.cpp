@@ -18,13 +18,18 @@
 namespace hvisim {
 
 io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch) {
-  const ParticleState& s = sim.state();
+  return snapshot_frame(sim.state(), sim.bonds(), sim.table(), sim.steps_done(), sim.time_s(), scratch);
+}
+
+io::SnapshotFrame snapshot_frame(const ParticleState& s, const BondSlots& bonds,
+                                 const InteractionTable& table, std::int64_t step, double time_s,
+                                 SnapshotScratch& scratch) {
   scratch.intact_bonds.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) scratch.intact_bonds[i] = sim.bonds().intact_count(i);
-  intact_bond_pairs(sim.bonds(), scratch.bond_pairs);
+  for (std::size_t i = 0; i < s.size(); ++i) scratch.intact_bonds[i] = bonds.intact_count(i);
+  intact_bond_pairs(bonds, scratch.bond_pairs);
   io::SnapshotFrame f;
-  f.time_s = sim.time_s();
-  f.step = sim.steps_done();
+  f.time_s = time_s;
+  f.step = step;
   f.count = s.size();
   f.id = s.id.data();
   f.x_m = s.x_m.data();
@@ -41,8 +46,8 @@ io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch
   f.intact_bonds = scratch.intact_bonds.data();
   f.bond_pairs = scratch.bond_pairs.data();
   f.bond_count = scratch.bond_pairs.size() / 2;
-  f.material_mass_kg = sim.table().mass_kg.data();
-  f.material_count = sim.table().mass_kg.size();
+  f.material_mass_kg = table.mass_kg.data();
+  f.material_count = table.mass_kg.size();
   return f;
 }
 
@@ -63,45 +68,56 @@ void record_audit(RunStatistics& st, const EnergyAudit& a) {
 }
 
 std::filesystem::path checkpoint_session(RunSession& session) {
-  const Simulation& sim = *session.sim;
+  RunEngine& engine = *session.engine;
+  const WholeSystem whole = engine.whole();
+  if (!engine.writes()) return session.last_checkpoint;
   CheckpointHeader c;
   c.resolved_scenario_toml = session.resolved_scenario_toml;
-  c.step = sim.steps_done();
-  c.time_s = sim.time_s();
-  c.broken_slots = sim.broken_slots();
+  c.step = engine.steps_done();
+  c.time_s = engine.time_s();
+  c.broken_slots = engine.broken_slots();
   c.statistics = session.statistics;
   for (std::size_t k = 0; k < session.snapshots->frames_written(); ++k) {
     c.snapshot_times_s.push_back(session.snapshots->frame_time_s(k));
     c.snapshot_counts.push_back(session.snapshots->frame_count(k));
   }
   session.energy_log->flush();  // energy.csv on disk reaches the checkpoint's time
-  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c, sim.state(), sim.bonds());
+  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c, *whole.state, *whole.bonds);
   return session.last_checkpoint;
+}
+
+void write_snapshot(RunSession& session, SnapshotScratch& scratch) {
+  RunEngine& engine = *session.engine;
+  const WholeSystem whole = engine.whole();
+  if (!engine.writes()) return;
+  session.snapshots->write(snapshot_frame(*whole.state, *whole.bonds, engine.table(), engine.steps_done(),
+                                          engine.time_s(), scratch));
 }
 
 namespace {
 
 // Names the bodies that woke in the last step: those in `before` no longer sleeping.
 void report_woken_bodies(const RunSession& session, const std::vector<int>& before) {
-  const std::vector<int>& now = session.sim->sleeping_bodies();
+  const std::vector<int>& now = session.engine->sleeping_bodies();
   std::vector<std::string> woke;
   for (const int b : before)
     if (std::find(now.begin(), now.end(), b) == now.end())
       woke.push_back(session.body_names.at(static_cast<std::size_t>(b)));
   fmt::print(stderr, "\r{} woke at t = {:.4g} us: debris within reach\n", fmt::join(woke, ", "),
-             session.sim->time_s() * 1e6);
+             session.engine->time_s() * 1e6);
 }
 
 }  // namespace
 
 SessionResult run_session(RunSession& session) {
-  Simulation& sim = *session.sim;
+  RunEngine& sim = *session.engine;
+  const bool writes = sim.writes();
   const RunPlan& plan = session.prepared.plan;
   const double max_drift = session.prepared.scenario.run.max_energy_drift;
   SnapshotScratch scratch;
   install_interrupt_handlers();
 
-  Progress progress(plan.steps, plan.total_time_s, session.quiet);
+  Progress progress(plan.steps, plan.total_time_s, session.quiet || !writes);
   const auto wall_start = std::chrono::steady_clock::now();
   const double wall_before_s = session.statistics.wall_time_s;
   auto update_wall_time = [&] {
@@ -118,28 +134,28 @@ SessionResult run_session(RunSession& session) {
     const bool measure = last || checkpoint || every(step, plan.energy_every_steps);
     sim.step(measure);
     if (sim.sleeping_bodies().size() != sleeping.size()) {
-      if (!session.quiet) report_woken_bodies(session, sleeping);
+      if (!session.quiet && writes) report_woken_bodies(session, sleeping);
       sleeping = sim.sleeping_bodies();
     }
     if (measure) {
       const EnergyAudit audit = sim.audit();
-      if (auto problem = find_instability(sim, audit, session.statistics.initial_energy_J, max_drift,
-                                          session.body_names)) {
+      if (auto problem = sim.find_instability(audit, session.statistics.initial_energy_J, max_drift,
+                                              session.body_names)) {
         update_wall_time();
-        session.energy_log->flush();
+        if (writes) session.energy_log->flush();
         return {SessionEnd::unstable, 0, *problem};
       }
-      session.energy_log->append(energy_row(audit));
+      if (writes) session.energy_log->append(energy_row(audit));
       record_audit(session.statistics, audit);
     }
-    if (last || every(step, plan.snapshot_every_steps))
-      session.snapshots->write(snapshot_frame(sim, scratch));
+    if (last || every(step, plan.snapshot_every_steps)) write_snapshot(session, scratch);
     if (checkpoint) {
       update_wall_time();
       checkpoint_session(session);
     }
     if (fault_requested("interrupt", step)) std::raise(SIGINT);
-    if (const int signal = interrupt_signal(); signal != 0 && !last) {
+    // Every rank stops at the same step, whichever of them the signal reached.
+    if (const int signal = sim.agree_max(interrupt_signal()); signal != 0 && !last) {
       update_wall_time();
       checkpoint_session(session);
       return {SessionEnd::interrupted, signal, ""};
@@ -147,7 +163,7 @@ SessionResult run_session(RunSession& session) {
     progress.update(step, sim.time_s());
   }
   update_wall_time();
-  session.energy_log->flush();
+  if (writes) session.energy_log->flush();
   progress.finish(sim.steps_done(), sim.time_s());
   return {SessionEnd::finished, 0, ""};
 }

@@ -6,12 +6,14 @@
 #pragma once
 
 #include "app/prepared_run.hpp"
+#include "app/run_engine.hpp"
 #include "checkpoint/checkpoint.hpp"
 #include "dem/simulation.hpp"
 #include "io/energy_log.hpp"
 #include "io/snapshot_writer.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,7 +26,9 @@ struct RunSession {
   std::string resolved_scenario_toml;  // as stored in checkpoints
   std::vector<std::string> body_names;
   // Set up by run_command.cpp (fresh or resumed); always present while the session runs.
-  std::optional<Simulation> sim;
+  // In a distributed run every rank has one; only the writing rank (engine->writes())
+  // has the snapshot series and the energy log.
+  std::unique_ptr<RunEngine> engine;
   RunStatistics statistics;
   std::optional<io::SnapshotSeries> snapshots;
   std::optional<io::EnergyLog> energy_log;
@@ -43,7 +47,8 @@ struct SessionResult {
 // Steps from the simulation's current step to the plan's last one.
 SessionResult run_session(RunSession& session);
 
-// Writes a checkpoint of the session's current state; returns its path.
+// Collective. Writes a checkpoint of the session's current state (on the writing
+// rank); returns its path.
 std::filesystem::path checkpoint_session(RunSession& session);
 
 // Updates the running statistics from an audit.
@@ -56,6 +61,12 @@ struct SnapshotScratch {
   std::vector<std::int32_t> intact_bonds;
   std::vector<std::uint32_t> bond_pairs;
 };
+io::SnapshotFrame snapshot_frame(const ParticleState& state, const BondSlots& bonds,
+                                 const InteractionTable& table, std::int64_t step, double time_s,
+                                 SnapshotScratch& scratch);
 io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch);
+
+// Collective. Writes a snapshot of the session's current state (on the writing rank).
+void write_snapshot(RunSession& session, SnapshotScratch& scratch);
 
 }  // namespace hvisim

@@ -458,6 +458,31 @@ AssembledSystem DistributedSimulation::gather() const {
   return assemble(std::move(records), table_.any_ductile());
 }
 
+std::pair<std::uint64_t, double> DistributedSimulation::closest_pair() const {
+  double local = kInfinity;
+  std::uint32_t particle = 0;
+  for (std::size_t c = 0; c < energies_.chunks(); ++c)
+    if (energies_.min_pair_distance_m[c] < local) {
+      local = energies_.min_pair_distance_m[c];
+      particle = energies_.closest_particle[c];
+    }
+  const double closest = comm_.min(local);
+  // Of the ranks that hold that distance, the smallest id (ids below 2^53 are exact doubles).
+  const double id = comm_.min(
+      local == closest && std::isfinite(local) ? static_cast<double>(local_.id[particle]) : kInfinity);
+  return {std::isfinite(id) ? static_cast<std::uint64_t>(id) : 0, closest};
+}
+
+bool DistributedSimulation::any_non_finite() const {
+  const ParticleState& s = local_;
+  bool bad = false;
+  for (std::size_t i = 0; i < s.size() && !bad; ++i)
+    bad = !ghost_[i] && !(std::isfinite(s.x_m[i]) && std::isfinite(s.y_m[i]) && std::isfinite(s.z_m[i]) &&
+                          std::isfinite(s.vx_m_per_s[i]) && std::isfinite(s.vy_m_per_s[i]) &&
+                          std::isfinite(s.vz_m_per_s[i]));
+  return comm_.any(bad);
+}
+
 double DistributedSimulation::imbalance() const {
   const auto largest = comm_.max(static_cast<double>(owned_));
   const auto total = static_cast<double>(comm_.sum(static_cast<std::uint64_t>(owned_)));

@@ -47,6 +47,7 @@
 #include "parallel/particle_record.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace hvisim::parallel {
@@ -88,6 +89,13 @@ class DistributedSimulation {
   // Collective. The whole system on rank 0, in id order (empty on the other ranks).
   AssembledSystem gather() const;
 
+  // Collective. The particle (by id) with the closest neighbour in the last measured
+  // step and that distance, over all ranks (distance infinity and id 0 if none).
+  std::pair<std::uint64_t, double> closest_pair() const;
+
+  // Collective. True if any owned particle on any rank has a non-finite position or velocity.
+  bool any_non_finite() const;
+
   // Collective. Largest owned count over the mean: 1 is a perfect balance.
   double imbalance() const;
 
@@ -95,6 +103,8 @@ class DistributedSimulation {
   std::size_t ghost_count() const { return local_.size() - owned_; }
   const std::vector<DomainBox>& domains() const { return boxes_; }
   double halo_m() const { return halo_m_; }
+  const InteractionTable& table() const { return table_; }
+  double dt_s() const { return dt_s_; }
   std::int64_t steps_done() const { return steps_; }
   double time_s() const { return static_cast<double>(steps_) * dt_s_; }
   std::uint64_t broken_slots() const { return broken_slots_; }

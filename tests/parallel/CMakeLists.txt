@@ -19,6 +19,12 @@ if(HVISIM_HAS_MPI)
   add_test(NAME mpi.bench_and_cli_on_2_ranks
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_cli_check.sh $<TARGET_FILE:hvisim> ${MPIEXEC_EXECUTABLE}
                    ${HVISIM_PYTHON})
+  add_test(NAME mpi.run_and_resume_on_other_rank_counts
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_check.sh $<TARGET_FILE:hvisim> ${MPIEXEC_EXECUTABLE}
+                   ${HVISIM_PYTHON} ${CMAKE_CURRENT_BINARY_DIR}/mpi_run_check)
+  set_tests_properties(mpi.run_and_resume_on_other_rank_counts PROPERTIES
+    LABELS "unit;mpi" TIMEOUT ${timeout} PROCESSORS 2
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")
   set_tests_properties(mpi.bench_and_cli_on_2_ranks PROPERTIES
     LABELS "unit;mpi" TIMEOUT ${timeout} PROCESSORS 2
     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")

@@ -25,7 +25,7 @@ status=$?
 set -e
 echo "$message"
 [ "$status" -ne 0 ] || { echo "FAIL: hvisim check on 2 ranks did not refuse"; exit 1; }
-grep -q "only \`hvisim bench\` runs distributed" <<<"$message" || { echo "FAIL: no explanation"; exit 1; }
+grep -q "only \`hvisim run\` and \`hvisim bench\` run distributed" <<<"$message" || { echo "FAIL: no explanation"; exit 1; }
 # An error on one rank ends every rank (MPI_Abort) instead of leaving the others
 # waiting in a collective: the run fails, within the test's time limit.
 set +e

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# `hvisim run` on MPI ranks ends bit for bit where a single process does, and a
+# checkpoint written on 4 ranks resumes on 2 (and one written on 2 on a single
+# process) to the same end state. Usage: mpi_run_check.sh HVISIM MPIEXEC PYTHON WORKDIR
+set -euo pipefail
+hvisim="$1" mpiexec="$2" python="$3" work="$4"
+rm -rf "$work"
+mkdir -p "$work"
+# The tiny Whipple shield: the rear wall sleeps, then wakes near step 2000 of about 3000.
+cat >"$work/tiny_whipple.toml" <<'TOML'
+[projectile]
+diameter = "1.6 mm"
+material = "Al2017-T4"
+speed = "6 km/s"
+
+[[plate]]
+thickness = "0.4 mm"
+width = "4 mm"
+material = "Al6061-T6"
+
+[[plate]]
+thickness = "0.4 mm"
+width = "6 mm"
+gap = "2 mm"
+material = "Al6061-T6"
+
+[model]
+spacing = "0.2 mm"
+
+[run]
+end_time = "0.6 us"
+snapshot_every = "0.2 us"
+checkpoint_every = "0.1 us"
+TOML
+scenario="$work/tiny_whipple.toml"
+field() { "$python" -c "import json, sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1/summary.json" "$2"; }
+mpi() { "$mpiexec" -np "$1" --oversubscribe "${@:2}"; }
+
+"$hvisim" run -q -j 1 "$scenario" -o "$work/one"
+want="$(field "$work/one" state_checksum)"
+echo "one process: $want, $(field "$work/one" bonds_broken) bonds broken"
+
+mpi 2 "$hvisim" run -q -j 1 "$scenario" -o "$work/two"
+got="$(field "$work/two" state_checksum)"
+echo "2 ranks: $got (ranks $(field "$work/two" ranks), imbalance $(field "$work/two" load_imbalance))"
+[ "$got" = "$want" ] || { echo "FAIL: 2 ranks end elsewhere"; exit 1; }
+[ "$(field "$work/two" ranks)" = 2 ] || { echo "FAIL: summary.json does not say 2 ranks"; exit 1; }
+[ "$(field "$work/two" snapshots)" = "$(field "$work/one" snapshots)" ] || { echo "FAIL: snapshot count"; exit 1; }
+[ -f "$work/two/analysis.json" ] || { echo "FAIL: no analysis.json"; exit 1; }
+
+# Interrupted on 4 ranks (SIGINT at step 1000, the wall still asleep), resumed on 2.
+set +e
+HVISIM_FAULT_INJECT=interrupt@1000 mpi 4 "$hvisim" run -q -j 1 "$scenario" -o "$work/four"
+status=$?
+set -e
+[ "$status" -eq 130 ] || { echo "FAIL: the interrupted 4-rank run exited $status, 130 expected"; exit 1; }
+mpi 2 "$hvisim" run -q --resume "$work/four" -j 1
+got="$(field "$work/four" state_checksum)"
+echo "4 ranks, interrupted, resumed on 2: $got"
+[ "$got" = "$want" ] || { echo "FAIL: 4 -> 2 ranks ends elsewhere"; exit 1; }
+
+# Interrupted on 2 ranks after the wall woke, resumed as a single process.
+set +e
+HVISIM_FAULT_INJECT=interrupt@2500 mpi 2 "$hvisim" run -q -j 1 "$scenario" -o "$work/back"
+status=$?
+set -e
+[ "$status" -eq 130 ] || { echo "FAIL: the interrupted 2-rank run exited $status, 130 expected"; exit 1; }
+"$hvisim" run -q --resume "$work/back" -j 1
+got="$(field "$work/back" state_checksum)"
+echo "2 ranks, interrupted, resumed on one process: $got"
+[ "$got" = "$want" ] || { echo "FAIL: 2 ranks -> 1 process ends elsewhere"; exit 1; }
+echo "ok"
