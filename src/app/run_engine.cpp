@@ -4,18 +4,18 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 namespace hvisim {
 namespace {
 
-class SingleProcessEngine final : public RunEngine {
+// What both engines answer alike: Simulation and DistributedSimulation share these names.
+template <class Engine>
+class ForwardingEngine : public RunEngine {
  public:
-  SingleProcessEngine(ParticleState state, BondSlots bonds, const InteractionTable& table, double dt_s,
-                      double skin_fraction, std::int64_t steps_done, std::uint64_t broken_slots)
-      : sim_(std::move(state), std::move(bonds), table, dt_s, skin_fraction, steps_done, broken_slots) {}
+  template <class... Args>
+  explicit ForwardingEngine(Args&&... args) : sim_(std::forward<Args>(args)...) {}
 
-  bool writes() const override { return true; }
-  int ranks() const override { return 1; }
   void step(bool measure) override { sim_.step(measure); }
   EnergyAudit audit() const override { return sim_.audit(); }
   std::vector<int> let_untouched_bodies_sleep() override { return sim_.let_untouched_bodies_sleep(); }
@@ -24,8 +24,22 @@ class SingleProcessEngine final : public RunEngine {
   double time_s() const override { return sim_.time_s(); }
   double dt_s() const override { return sim_.dt_s(); }
   std::uint64_t broken_slots() const override { return sim_.broken_slots(); }
-  std::size_t particles() const override { return sim_.state().size(); }
   const InteractionTable& table() const override { return sim_.table(); }
+
+ protected:
+  Engine sim_;
+};
+
+class SingleProcessEngine final : public ForwardingEngine<Simulation> {
+ public:
+  SingleProcessEngine(ParticleState state, BondSlots bonds, const InteractionTable& table, double dt_s,
+                      double skin_fraction, std::int64_t steps_done, std::uint64_t broken_slots)
+      : ForwardingEngine(std::move(state), std::move(bonds), table, dt_s, skin_fraction, steps_done,
+                         broken_slots) {}
+
+  bool writes() const override { return true; }
+  int ranks() const override { return 1; }
+  std::size_t particles() const override { return sim_.state().size(); }
   WholeSystem whole() override { return {&sim_.state(), &sim_.bonds()}; }
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,
@@ -35,32 +49,20 @@ class SingleProcessEngine final : public RunEngine {
   int agree_max(int value) const override { return value; }
   double imbalance() const override { return 1.0; }
   void abort_others(int) const override {}
-
- private:
-  Simulation sim_;
 };
 
-class DistributedEngine final : public RunEngine {
+class DistributedEngine final : public ForwardingEngine<parallel::DistributedSimulation> {
  public:
   DistributedEngine(const parallel::Communicator& comm, const ParticleState& state, const BondSlots& bonds,
                     const InteractionTable& table, double dt_s, double skin_fraction, std::int64_t steps_done,
                     std::uint64_t broken_slots)
-      : comm_(comm),
-        sim_(comm, state, bonds, table, dt_s, skin_fraction, steps_done, broken_slots),
+      : ForwardingEngine(comm, state, bonds, table, dt_s, skin_fraction, steps_done, broken_slots),
+        comm_(comm),
         particles_(state.size()) {}
 
   bool writes() const override { return comm_.rank() == 0; }
   int ranks() const override { return comm_.size(); }
-  void step(bool measure) override { sim_.step(measure); }
-  EnergyAudit audit() const override { return sim_.audit(); }
-  std::vector<int> let_untouched_bodies_sleep() override { return sim_.let_untouched_bodies_sleep(); }
-  const std::vector<int>& sleeping_bodies() const override { return sim_.sleeping_bodies(); }
-  std::int64_t steps_done() const override { return sim_.steps_done(); }
-  double time_s() const override { return sim_.time_s(); }
-  double dt_s() const override { return sim_.dt_s(); }
-  std::uint64_t broken_slots() const override { return sim_.broken_slots(); }
   std::size_t particles() const override { return particles_; }
-  const InteractionTable& table() const override { return sim_.table(); }
 
   WholeSystem whole() override {
     gathered_ = sim_.gather();
@@ -100,7 +102,6 @@ class DistributedEngine final : public RunEngine {
 
  private:
   parallel::Communicator comm_;
-  parallel::DistributedSimulation sim_;
   std::size_t particles_;
   parallel::AssembledSystem gathered_;
 };

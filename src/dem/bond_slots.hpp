@@ -71,7 +71,6 @@ struct BondSlots {
     intact_mask[i] = static_cast<std::uint16_t>(intact_mask[i] | (1u << s));
   }
   bool intact(std::size_t i, int s) const { return (intact_mask[i] >> s) & 1u; }
-  bool has_partners(std::size_t i) const { return has_slot_partners(of(i)); }
   int intact_count(std::size_t i) const { return std::popcount(intact_mask[i]); }
 };
 
