@@ -59,7 +59,7 @@ TEST(BallisticLimitCli, FindsTheSpeedThatPerforatesAPlateAndReusesFinishedRuns) 
 
 TEST(BallisticLimitCli, AWhippleSceneIsJudgedOnItsRearWallAndComparedWithTheJscEquation) {
   const fs::path dir = fresh_dir("ballistic_limit_whipple");
-  const fs::path scenario = write_scenario(dir, kTinyWhippleScenario);
+  const fs::path scenario = write_scenario(dir, tiny_whipple_scenario());
   // Only the two ends: a tolerance as wide as the range.
   const Result r =
       run_hvisim("ballistic-limit " + scenario.string() +

@@ -92,7 +92,7 @@ TEST_F(Restart, DamagedNewestCheckpointIsSkippedWithAWarning) {
 
 TEST(RestartSleeping, ARunWithASleepingRearWallResumesBitwiseIdenticalBeforeAndAfterItWakes) {
   const fs::path dir = fresh_dir("restart_sleeping");
-  const fs::path scenario = write_scenario(dir, kTinyWhippleScenario);
+  const fs::path scenario = write_scenario(dir, tiny_whipple_scenario());
   Result r = run_hvisim("run -j 2 " + scenario.string() + " -o " + (dir / "straight").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_NE(r.output.find("sleeping until reached: plate2"), std::string::npos) << r.output;

@@ -4,34 +4,11 @@
 # process) to the same end state. Usage: mpi_run_check.sh HVISIM MPIEXEC PYTHON WORKDIR
 set -euo pipefail
 hvisim="$1" mpiexec="$2" python="$3" work="$4"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 rm -rf "$work"
 mkdir -p "$work"
 # The tiny Whipple shield: the rear wall sleeps, then wakes near step 2000 of about 3000.
-cat >"$work/tiny_whipple.toml" <<'TOML'
-[projectile]
-diameter = "1.6 mm"
-material = "Al2017-T4"
-speed = "6 km/s"
-
-[[plate]]
-thickness = "0.4 mm"
-width = "4 mm"
-material = "Al6061-T6"
-
-[[plate]]
-thickness = "0.4 mm"
-width = "6 mm"
-gap = "2 mm"
-material = "Al6061-T6"
-
-[model]
-spacing = "0.2 mm"
-
-[run]
-end_time = "0.6 us"
-snapshot_every = "0.2 us"
-checkpoint_every = "0.1 us"
-TOML
+cp "$here/../support/tiny_whipple.toml" "$work/tiny_whipple.toml"
 scenario="$work/tiny_whipple.toml"
 field() { "$python" -c "import json, sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1/summary.json" "$2"; }
 mpi() { "$mpiexec" -np "$1" --oversubscribe "${@:2}"; }
