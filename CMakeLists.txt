@@ -44,7 +44,6 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
 # MPI is optional: without it the distributed engine (src/parallel) runs on one rank.
 option(HVISIM_MPI "Build the distributed engine with MPI when CMake finds it (libopenmpi-dev)" ON)
 set(HVISIM_HAS_MPI OFF)
@@ -55,6 +54,25 @@ if(HVISIM_MPI AND NOT HVISIM_BUILD_FUZZERS)
   endif()
 endif()
 message(STATUS "hvisim: distributed engine with MPI: ${HVISIM_HAS_MPI}")
+# With MPI, the parallel HDF5 library (libhdf5-openmpi-dev) lets the ranks write each
+# output file together (src/parallel/shared_output.hpp); without it rank 0 writes alone.
+if(HVISIM_HAS_MPI)
+  set(HDF5_PREFER_PARALLEL TRUE)
+endif()
+find_package(HDF5 REQUIRED COMPONENTS C)
+set(HVISIM_HAS_PARALLEL_HDF5 OFF)
+if(HVISIM_HAS_MPI AND HDF5_IS_PARALLEL)
+  set(HVISIM_HAS_PARALLEL_HDF5 ON)
+endif()
+if(HDF5_IS_PARALLEL)
+  # The parallel library's hdf5.h includes mpi.h.
+  if(NOT HVISIM_HAS_MPI)
+    message(FATAL_ERROR "the HDF5 found is the parallel library, which needs MPI: configure with MPI "
+                        "(-DHVISIM_MPI=ON and libopenmpi-dev) or point HDF5_ROOT at the serial one")
+  endif()
+  set_property(TARGET hdf5::hdf5 APPEND PROPERTY INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+endif()
+message(STATUS "hvisim: shared output files with parallel HDF5: ${HVISIM_HAS_PARALLEL_HDF5}")
 
 # Warnings for our own targets only.
 add_library(hvisim_warnings INTERFACE)

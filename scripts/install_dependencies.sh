@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libtomlplusplus-dev libcli11-dev libfmt-dev libhdf5-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin libhdf5-openmpi-dev
   python3 python3-numpy python3-h5py python3-matplotlib
 )
 # The sanitizer build needs nothing more: g++ brings libasan and libubsan.

@@ -67,10 +67,9 @@ void start_fresh(RunSession& s, const fs::path& scenario_file, const parallel::C
   s.engine = make_run_engine(world, std::move(p.system.state), std::move(p.system.bonds), p.system.table,
                              p.plan.dt_s, p.scenario.model.skin_fraction);
   put_untouched_bodies_to_sleep(s);
-  if (writes) {
-    s.snapshots.emplace(s.dir / "snapshots", s.body_names, material_names_of(p.system));
-    s.energy_log.emplace(s.dir / "energy.csv");
-  }
+  // Every rank holds the series: with shared files they all write each snapshot.
+  s.snapshots.emplace(s.dir / "snapshots", s.body_names, material_names_of(p.system));
+  if (writes) s.energy_log.emplace(s.dir / "energy.csv");
   const EnergyAudit initial = s.engine->audit();
   s.statistics.initial_energy_J = initial.total_J;
   s.statistics.initial_momentum_kg_m_per_s = {initial.px_kg_m_per_s, initial.py_kg_m_per_s,
@@ -125,10 +124,10 @@ void resume(RunSession& s, const parallel::Communicator& world) {
   put_untouched_bodies_to_sleep(s);
   s.statistics = c.statistics;
   s.last_checkpoint = file;
-  if (!writes) return;
   s.snapshots.emplace(s.dir / "snapshots", s.body_names, material_names_of(p.system));
   s.snapshots->resume_after(c.snapshot_times_s,
                             std::vector<std::size_t>(c.snapshot_counts.begin(), c.snapshot_counts.end()));
+  if (!writes) return;
   s.energy_log.emplace(io::EnergyLog::continue_after(s.dir / "energy.csv", c.time_s));
 }
 
@@ -155,6 +154,7 @@ void write_summary(const RunSession& s, const RunOptions& options, int threads) 
   summary["threads"] = threads;
   summary["ranks"] = sim.ranks();
   summary["load_imbalance"] = imbalance;  // largest owned count over the mean, at the end
+  summary["rebalances"] = sim.rebalances();
   summary["particle_steps_per_second"] =
       static_cast<double>(sim.particles()) * static_cast<double>(sim.steps_done()) / st.wall_time_s;
   summary["energy_initial_J"] = st.initial_energy_J;
@@ -177,6 +177,11 @@ void write_summary(const RunSession& s, const RunOptions& options, int threads) 
                sim.steps_done(), format_duration(st.wall_time_s),
                summary["particle_steps_per_second"].get<double>(), sim.bonds_broken(),
                s.prepared.system.bond_count, st.max_energy_drift, st.max_momentum_error);
+  if (!options.quiet && sim.ranks() > 1)
+    fmt::print(stderr,
+               "      {} ranks, load imbalance {:.3f} at the end (largest owned count over the mean), {} "
+               "rebalances\n",
+               sim.ranks(), imbalance, sim.rebalances());
 }
 
 // The automatic time step assumed a closest approach; warn if the run went much stiffer (dt off by > sqrt 2).

@@ -1,6 +1,7 @@
 #include "app/run_engine.hpp"
 
 #include "parallel/distributed_simulation.hpp"
+#include "parallel/shared_output.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -41,13 +42,17 @@ class SingleProcessEngine final : public ForwardingEngine<Simulation> {
   int ranks() const override { return 1; }
   std::size_t particles() const override { return sim_.state().size(); }
   WholeSystem whole() override { return {&sim_.state(), &sim_.bonds()}; }
+  OutputPart output_part() override { return {&sim_.state(), &sim_.bonds(), nullptr, nullptr}; }
+  io::RowRuns bond_rows(std::uint64_t local) const override { return io::RowRuns::all(local); }
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,
                                               const std::vector<std::string>& body_names) override {
     return hvisim::find_instability(sim_, audit, initial_energy_J, max_energy_drift, body_names);
   }
-  int agree_max(int value) const override { return value; }
+  double agree_max(double value) const override { return value; }
   double imbalance() const override { return 1.0; }
+  std::size_t rebalances() const override { return 0; }
+  double imbalance_seen() const override { return 1.0; }
   void abort_others(int) const override {}
 };
 
@@ -58,7 +63,10 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
                     std::uint64_t broken_slots)
       : ForwardingEngine(comm, state, bonds, table, dt_s, skin_fraction, steps_done, broken_slots),
         comm_(comm),
-        particles_(state.size()) {}
+        particles_(state.size()) {
+    if (parallel::SharedOutput::available() && sim_.ids_are_rows())
+      shared_ = std::make_unique<parallel::SharedOutput>(comm_);
+  }
 
   bool writes() const override { return comm_.rank() == 0; }
   int ranks() const override { return comm_.size(); }
@@ -68,6 +76,20 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
     gathered_ = sim_.gather();
     if (!writes()) return {};
     return {&gathered_.state, &gathered_.bonds};
+  }
+
+  OutputPart output_part() override {
+    if (!shared_) {
+      const WholeSystem w = whole();
+      return {w.state, w.bonds, nullptr, nullptr};
+    }
+    part_ = sim_.owned_part();
+    rows_ = io::RowRuns::of_rows(part_.state.id, particles_);
+    return {&part_.state, &part_.bonds, &rows_, &shared_->sharing()};
+  }
+
+  io::RowRuns bond_rows(std::uint64_t local) const override {
+    return io::RowRuns::block(comm_.exclusive_sum(local), local, comm_.sum(local));
   }
 
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
@@ -96,14 +118,19 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
     return std::string(reinterpret_cast<const char*>(message.data()), message.size());
   }
 
-  int agree_max(int value) const override { return static_cast<int>(comm_.max(static_cast<double>(value))); }
+  double agree_max(double value) const override { return comm_.max(value); }
   double imbalance() const override { return sim_.imbalance(); }
+  std::size_t rebalances() const override { return sim_.rebalances(); }
+  double imbalance_seen() const override { return sim_.imbalance_seen(); }
   void abort_others(int exit_code) const override { comm_.abort(exit_code); }
 
  private:
   parallel::Communicator comm_;
   std::size_t particles_;
   parallel::AssembledSystem gathered_;
+  std::unique_ptr<parallel::SharedOutput> shared_;  // null: rank 0 writes the gathered system
+  parallel::AssembledSystem part_;                  // this rank's particles, for shared files
+  io::RowRuns rows_;
 };
 
 }  // namespace

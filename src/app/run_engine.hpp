@@ -3,14 +3,16 @@
 // One time loop (run_session.cpp) drives both. Calls marked collective are made by
 // every rank in the same order; on a single process they are plain calls.
 //
-// Output in a distributed run [ours, a first version]: rank 0 writes every file from
-// the whole system gathered in id order, so the files are exactly a single process's
-// (and a checkpoint resumes on any number of ranks). Parallel HDF5 would replace the
-// gather for runs that do not fit one node's memory.
+// Output in a distributed run [ours]: with parallel HDF5 (parallel/shared_output.hpp)
+// every rank writes its own particles into each snapshot and checkpoint, at the rows
+// given by their ids, so the files are a single process's (but for the order of the
+// snapshot's bond rows) and a checkpoint resumes on any number of ranks. Without it,
+// rank 0 writes the files alone from the whole system gathered in id order.
 #pragma once
 
 #include "app/instability_guard.hpp"
 #include "dem/simulation.hpp"
+#include "io/shared_file.hpp"
 #include "parallel/communicator.hpp"
 
 #include <cstdint>
@@ -25,6 +27,14 @@ namespace hvisim {
 struct WholeSystem {
   const ParticleState* state = nullptr;
   const BondSlots* bonds = nullptr;
+};
+
+// This process's share of the run's particle files (snapshots and checkpoints).
+struct OutputPart {
+  const ParticleState* state = nullptr;      // null: this process writes nothing
+  const BondSlots* bonds = nullptr;          // with rows: the partners are rows (ids) of the whole system
+  const io::RowRuns* rows = nullptr;         // the particles' rows in the files; null: all rows
+  const io::FileSharing* sharing = nullptr;  // the group writing each file together; null: alone
 };
 
 class RunEngine {
@@ -51,17 +61,28 @@ class RunEngine {
   // the next call of step() or whole().
   virtual WholeSystem whole() = 0;
 
+  // Collective. What this process writes of the particle files; valid until the next
+  // call of step(), whole() or output_part().
+  virtual OutputPart output_part() = 0;
+  // Collective, where output_part() gives rows: this process's block of the bond rows of
+  // a snapshot in which it writes `local` bonds.
+  virtual io::RowRuns bond_rows(std::uint64_t local) const = 0;
+
   // Collective. The instability guard over the whole system after a measured step;
   // the same answer on every rank.
   virtual std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                                       double max_energy_drift,
                                                       const std::vector<std::string>& body_names) = 0;
 
-  // Collective. The largest of the ranks' values (a signal that reached any rank).
-  virtual int agree_max(int value) const = 0;
+  // Collective. The largest of the ranks' values (a signal that reached any rank, a wall time).
+  virtual double agree_max(double value) const = 0;
 
   // Collective. Largest owned count over the mean (1 on a single process).
   virtual double imbalance() const = 0;
+  // Times the domains were cut anew for balance (0 on a single process), and the
+  // imbalance that the last redistribution found before any re-cut (the same on every rank).
+  virtual std::size_t rebalances() const = 0;
+  virtual double imbalance_seen() const = 0;
 
   // Ends every rank after an error on this one (a single process just returns).
   virtual void abort_others(int exit_code) const = 0;

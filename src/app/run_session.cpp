@@ -23,10 +23,10 @@ io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch
 
 io::SnapshotFrame snapshot_frame(const ParticleState& s, const BondSlots& bonds,
                                  const InteractionTable& table, std::int64_t step, double time_s,
-                                 SnapshotScratch& scratch) {
+                                 SnapshotScratch& scratch, bool rows_are_ids) {
   scratch.intact_bonds.resize(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) scratch.intact_bonds[i] = bonds.intact_count(i);
-  intact_bond_pairs(bonds, scratch.bond_pairs);
+  intact_bond_pairs(bonds, scratch.bond_pairs, rows_are_ids ? s.id.data() : nullptr);
   io::SnapshotFrame f;
   f.time_s = time_s;
   f.step = step;
@@ -69,29 +69,40 @@ void record_audit(RunStatistics& st, const EnergyAudit& a) {
 
 std::filesystem::path checkpoint_session(RunSession& session) {
   RunEngine& engine = *session.engine;
-  const WholeSystem whole = engine.whole();
-  if (!engine.writes()) return session.last_checkpoint;
+  // The same header on every rank (a shared file needs it): the slowest rank's wall time.
+  const double wall_time_s = engine.agree_max(session.statistics.wall_time_s);
+  const OutputPart part = engine.output_part();
+  if (!part.state) return session.last_checkpoint;
   CheckpointHeader c;
   c.resolved_scenario_toml = session.resolved_scenario_toml;
   c.step = engine.steps_done();
   c.time_s = engine.time_s();
   c.broken_slots = engine.broken_slots();
   c.statistics = session.statistics;
+  c.statistics.wall_time_s = wall_time_s;
   for (std::size_t k = 0; k < session.snapshots->frames_written(); ++k) {
     c.snapshot_times_s.push_back(session.snapshots->frame_time_s(k));
     c.snapshot_counts.push_back(session.snapshots->frame_count(k));
   }
-  session.energy_log->flush();  // energy.csv on disk reaches the checkpoint's time
-  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c, *whole.state, *whole.bonds);
+  if (engine.writes()) session.energy_log->flush();  // energy.csv on disk reaches the checkpoint's time
+  session.last_checkpoint = write_checkpoint(session.dir / "checkpoints", c, *part.state, *part.bonds, 2,
+                                             part.sharing ? *part.sharing : io::FileSharing{}, part.rows);
   return session.last_checkpoint;
 }
 
 void write_snapshot(RunSession& session, SnapshotScratch& scratch) {
   RunEngine& engine = *session.engine;
-  const WholeSystem whole = engine.whole();
-  if (!engine.writes()) return;
-  session.snapshots->write(snapshot_frame(*whole.state, *whole.bonds, engine.table(), engine.steps_done(),
-                                          engine.time_s(), scratch));
+  const OutputPart part = engine.output_part();
+  if (!part.state) return;
+  io::SnapshotFrame frame = snapshot_frame(*part.state, *part.bonds, engine.table(), engine.steps_done(),
+                                           engine.time_s(), scratch, part.rows != nullptr);
+  io::RowRuns bond_rows;
+  if (part.rows) {
+    bond_rows = engine.bond_rows(frame.bond_count);
+    frame.particle_rows = part.rows;
+    frame.bond_rows = &bond_rows;
+  }
+  session.snapshots->write(frame, part.sharing ? *part.sharing : io::FileSharing{});
 }
 
 namespace {
@@ -126,6 +137,7 @@ SessionResult run_session(RunSession& session) {
   };
   auto every = [](std::int64_t step, std::int64_t n) { return n > 0 && step % n == 0; };
   std::vector<int> sleeping = sim.sleeping_bodies();
+  std::size_t rebalances = sim.rebalances();
 
   for (std::int64_t step = sim.steps_done() + 1; step <= plan.steps; ++step) {
     const bool last = step == plan.steps;
@@ -136,6 +148,12 @@ SessionResult run_session(RunSession& session) {
     if (sim.sleeping_bodies().size() != sleeping.size()) {
       if (!session.quiet && writes) report_woken_bodies(session, sleeping);
       sleeping = sim.sleeping_bodies();
+    }
+    if (sim.rebalances() != rebalances) {
+      rebalances = sim.rebalances();
+      if (!session.quiet && writes)
+        fmt::print(stderr, "\rdomains cut anew at t = {:.4g} us: the largest rank owned {:.2f} x the mean\n",
+                   sim.time_s() * 1e6, sim.imbalance_seen());
     }
     if (measure) {
       const EnergyAudit audit = sim.audit();
@@ -155,7 +173,7 @@ SessionResult run_session(RunSession& session) {
     }
     if (fault_requested("interrupt", step)) std::raise(SIGINT);
     // Every rank stops at the same step, whichever of them the signal reached.
-    if (const int signal = sim.agree_max(interrupt_signal()); signal != 0 && !last) {
+    if (const int signal = static_cast<int>(sim.agree_max(interrupt_signal())); signal != 0 && !last) {
       update_wall_time();
       checkpoint_session(session);
       return {SessionEnd::interrupted, signal, ""};

@@ -61,9 +61,11 @@ struct SnapshotScratch {
   std::vector<std::int32_t> intact_bonds;
   std::vector<std::uint32_t> bond_pairs;
 };
+// `rows_are_ids`: the state is a part of the system whose bond partners are ids
+// (OutputPart with rows); the frame's bond pairs are then ids too.
 io::SnapshotFrame snapshot_frame(const ParticleState& state, const BondSlots& bonds,
                                  const InteractionTable& table, std::int64_t step, double time_s,
-                                 SnapshotScratch& scratch);
+                                 SnapshotScratch& scratch, bool rows_are_ids = false);
 io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch);
 
 // Collective. Writes a snapshot of the session's current state (on the writing rank).

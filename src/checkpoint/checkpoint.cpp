@@ -38,13 +38,18 @@ std::vector<std::filesystem::path> list_checkpoints(const std::filesystem::path&
 }
 
 std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const CheckpointHeader& c,
-                                       const ParticleState& s, const BondSlots& bonds, int keep) {
-  std::filesystem::create_directories(dir);
+                                       const ParticleState& s, const BondSlots& bonds, int keep,
+                                       const io::FileSharing& sharing, const io::RowRuns* particle_rows) {
+  if (sharing.commits) std::filesystem::create_directories(dir);
+  sharing.barrier();  // the folder exists for every process
   const std::filesystem::path final_path = dir / file_name_for(c.step);
-  const std::filesystem::path temporary = io::temporary_path_for(final_path);
+  const std::filesystem::path temporary = sharing.temporary_for(final_path);
   const std::size_t n = s.size();
+  const io::RowRuns rows = particle_rows ? *particle_rows : io::RowRuns::all(n);
+  if (rows.count() != n)
+    throw std::invalid_argument("write_checkpoint: particle rows disagree with the state");
   {
-    io::Hdf5File f = io::Hdf5File::create(temporary);
+    io::Hdf5File f = io::Hdf5File::create(temporary, sharing);
     f.set_attribute("format", kFormatName);
     f.set_attribute("format_version", kCheckpointFormatVersion);
     f.set_attribute("step", c.step);
@@ -62,28 +67,30 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     f.set_attribute("wall_time_s", st.wall_time_s);
     f.write("snapshot_times", c.snapshot_times_s.data(), c.snapshot_times_s.size(), 0, "s");
     f.write("snapshot_particle_counts", c.snapshot_counts.data(), c.snapshot_counts.size(), 0, "1");
-    f.write("id", s.id.data(), n, 0, "1");
+    f.write_rows("id", s.id.data(), rows, 0, "1");
     std::vector<double> xyz;
     io::interleave_xyz(s.x_m, s.y_m, s.z_m, xyz);
-    f.write("position", xyz.data(), n, 3, "m");
+    f.write_rows("position", xyz.data(), rows, 3, "m");
     maybe_die_mid_write(c.step);
     io::interleave_xyz(s.vx_m_per_s, s.vy_m_per_s, s.vz_m_per_s, xyz);
-    f.write("velocity", xyz.data(), n, 3, "m/s");
+    f.write_rows("velocity", xyz.data(), rows, 3, "m/s");
     io::interleave_xyz(s.x0_m, s.y0_m, s.z0_m, xyz);
-    f.write("original_position", xyz.data(), n, 3, "m");
-    f.write("body", s.body.data(), n, 0, "1");
-    f.write("material", s.material.data(), n, 0, "1");
-    f.write("fixed", s.fixed.data(), n, 0, "1");
-    f.write("broken_energy", s.broken_energy_J.data(), n, 0, "J");
-    f.write("bond_partner", bonds.partner.data(), n, kMaxBondsPerParticle, "storage index");
-    f.write("bond_intact_mask", bonds.intact_mask.data(), n, 0, "bit s = slot s intact");
+    f.write_rows("original_position", xyz.data(), rows, 3, "m");
+    f.write_rows("body", s.body.data(), rows, 0, "1");
+    f.write_rows("material", s.material.data(), rows, 0, "1");
+    f.write_rows("fixed", s.fixed.data(), rows, 0, "1");
+    f.write_rows("broken_energy", s.broken_energy_J.data(), rows, 0, "J");
+    f.write_rows("bond_partner", bonds.partner.data(), rows, kMaxBondsPerParticle, "storage index");
+    f.write_rows("bond_intact_mask", bonds.intact_mask.data(), rows, 0, "bit s = slot s intact");
     f.set_attribute("plastic_bonds", static_cast<std::int64_t>(bonds.plastic() ? 1 : 0));
     if (bonds.plastic()) {
-      f.write("bond_plastic_elongation", bonds.plastic_m.data(), n, kMaxBondsPerParticle, "m");
-      f.write("bond_plastic_heat", bonds.plastic_heat_J.data(), n, 0, "J");
+      f.write_rows("bond_plastic_elongation", bonds.plastic_m.data(), rows, kMaxBondsPerParticle, "m");
+      f.write_rows("bond_plastic_heat", bonds.plastic_heat_J.data(), rows, 0, "J");
     }
     f.close();
   }
+  sharing.barrier();  // every process's rows are in the file
+  if (!sharing.commits) return final_path;
   io::commit_temporary(temporary, final_path);
   const auto all = list_checkpoints(dir);
   for (std::size_t k = static_cast<std::size_t>(std::max(keep, 1)); k < all.size(); ++k)

@@ -6,6 +6,7 @@
 
 #include "dem/bond_slots.hpp"
 #include "dem/particle_state.hpp"
+#include "io/shared_file.hpp"
 
 #include <array>
 #include <cstdint>
@@ -54,8 +55,13 @@ struct CheckpointError : std::runtime_error {
 
 // Writes dir/checkpoint_<step>.h5 atomically and removes all but the newest `keep` checkpoints.
 // The particle arrays are written straight from the running simulation, without a copy.
+// In a distributed run every rank of `sharing`'s group calls it with the same header and
+// its own particles, which fill `particle_rows` (rows = ids) of the one file; the bond
+// partners are then rows (ids) of the whole system. The file is a single process's.
 std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const CheckpointHeader& header,
-                                       const ParticleState& state, const BondSlots& bonds, int keep = 2);
+                                       const ParticleState& state, const BondSlots& bonds, int keep = 2,
+                                       const io::FileSharing& sharing = {},
+                                       const io::RowRuns* particle_rows = nullptr);
 
 // Reads a checkpoint; throws CheckpointError for a missing, foreign, damaged or
 // wrong-version file, naming the file and what is wrong.

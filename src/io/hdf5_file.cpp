@@ -34,6 +34,14 @@ Hdf5File Hdf5File::create(const std::filesystem::path& path) {
   return Hdf5File(id, path);
 }
 
+Hdf5File Hdf5File::create(const std::filesystem::path& path, const FileSharing& sharing) {
+  silence_hdf5();
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, sharing.access);
+  if (id < 0)
+    throw std::runtime_error(fmt::format("cannot create {}: {}", path.string(), hdf5_error_reason()));
+  return Hdf5File(id, path, sharing.transfer, sharing.commits);
+}
+
 Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
   silence_hdf5();
   if (H5Fis_hdf5(path.c_str()) <= 0)
@@ -44,7 +52,8 @@ Hdf5File Hdf5File::open_read_only(const std::filesystem::path& path) {
   return Hdf5File(id, path);
 }
 
-Hdf5File::Hdf5File(Hdf5File&& other) noexcept : id_(other.id_), path_(std::move(other.path_)) {
+Hdf5File::Hdf5File(Hdf5File&& other) noexcept
+    : id_(other.id_), path_(std::move(other.path_)), transfer_(other.transfer_), commits_(other.commits_) {
   other.id_ = H5I_INVALID_HID;
 }
 
@@ -62,16 +71,11 @@ void Hdf5File::fail(std::string_view what) const {
   throw std::runtime_error(fmt::format("{}: {}: {}", path_.string(), what, hdf5_error_reason()));
 }
 
-void Hdf5File::write_raw(std::string_view name, hid_t type, const void* data, std::size_t rows,
+void Hdf5File::write_raw(std::string_view name, hid_t type, const void* data, const RowRuns& rows,
                          std::size_t columns, std::string_view units) {
   const std::string n(name);
-  const std::array<hsize_t, 2> dims{rows, columns};
-  Hdf5Id space(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), H5Sclose);
-  if (space.get() < 0) fail("dataspace of " + n);
-  Hdf5Id set(H5Dcreate2(id_, n.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (set.get() < 0) fail("creating dataset " + n);
-  if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    fail("writing dataset " + n);
+  Hdf5Id set(create_and_write_rows(id_, n.c_str(), type, type, rows, columns, data, transfer_), H5Dclose);
+  if (set.get() < 0) fail("writing dataset " + n);
   Hdf5Id str(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(str.get(), units.size() + 1);
   Hdf5Id scalar(H5Screate(H5S_SCALAR), H5Sclose);

@@ -6,6 +6,8 @@
 
 #include <hdf5.h>
 
+#include "io/shared_file.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -80,6 +82,8 @@ inline hid_t hdf5_native_type<std::uint8_t>() {
 class Hdf5File {
  public:
   static Hdf5File create(const std::filesystem::path& path);  // truncates
+  // Created by every process of `sharing`'s group together (io/shared_file.hpp).
+  static Hdf5File create(const std::filesystem::path& path, const FileSharing& sharing);
   static Hdf5File open_read_only(const std::filesystem::path& path);
   Hdf5File(Hdf5File&& other) noexcept;
   Hdf5File& operator=(Hdf5File&&) = delete;
@@ -89,10 +93,18 @@ class Hdf5File {
   // Flushes and closes; throws if HDF5 reports a failure (e.g. disk full).
   void close();
 
-  // rows x columns elements (columns = 0: a 1-D dataset of `rows`).
+  // rows x columns elements (columns = 0: a 1-D dataset of `rows`). In a shared file
+  // every process passes the same data and the committer writes them.
   template <class T>
   void write(std::string_view name, const T* data, std::size_t rows, std::size_t columns,
              std::string_view units) {
+    const RowRuns mine = commits_ ? RowRuns::all(rows) : RowRuns::none(rows);
+    write_raw(name, hdf5_native_type<T>(), data, mine, columns, units);
+  }
+  // This process's rows of a rows.total x columns dataset (data packed, rows.count() x columns).
+  template <class T>
+  void write_rows(std::string_view name, const T* data, const RowRuns& rows, std::size_t columns,
+                  std::string_view units) {
     write_raw(name, hdf5_native_type<T>(), data, rows, columns, units);
   }
   // Reads a whole dataset; checks that it has `columns` columns (0 = 1-D).
@@ -114,15 +126,18 @@ class Hdf5File {
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  Hdf5File(hid_t id, std::filesystem::path path) : id_(id), path_(std::move(path)) {}
-  void write_raw(std::string_view name, hid_t type, const void* data, std::size_t rows, std::size_t columns,
-                 std::string_view units);
+  Hdf5File(hid_t id, std::filesystem::path path, hid_t transfer = H5P_DEFAULT, bool commits = true)
+      : id_(id), path_(std::move(path)), transfer_(transfer), commits_(commits) {}
+  void write_raw(std::string_view name, hid_t type, const void* data, const RowRuns& rows,
+                 std::size_t columns, std::string_view units);
   std::size_t element_count(std::string_view name, std::size_t columns) const;
   void read_raw(std::string_view name, hid_t type, void* out) const;
   [[noreturn]] void fail(std::string_view what) const;
 
   hid_t id_;
   std::filesystem::path path_;
+  hid_t transfer_;  // dataset transfer list (collective in a shared file)
+  bool commits_;    // false: another process of the group writes the header data
 };
 
 }  // namespace hvisim::io

@@ -24,24 +24,24 @@ constexpr std::int32_t kFormatVersion = 1;
 // HDF5 call throws std::runtime_error naming `reported` (the final path) and the call.
 class SnapshotFileWriter {
  public:
-  SnapshotFileWriter(const std::filesystem::path& file, const std::filesystem::path& reported)
+  SnapshotFileWriter(const std::filesystem::path& file, const std::filesystem::path& reported,
+                     const FileSharing& sharing)
       : reported_(reported),
-        file_(check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create"), H5Fclose),
+        file_(check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, sharing.access), "create"), H5Fclose),
+        transfer_(sharing.transfer),
         vlen_string_(check(H5Tcopy(H5T_C_S1), "string type"), H5Tclose) {
     check(H5Tset_size(vlen_string_.get(), H5T_VARIABLE), "string size");
     check(H5Tset_cset(vlen_string_.get(), H5T_CSET_UTF8), "string charset");
   }
 
-  // A 1-D (columns == 0) or count x columns dataset with a "units" attribute.
-  void dataset(const char* name, hid_t file_type, hid_t memory_type, std::size_t count, std::size_t columns,
+  // A 1-D (columns == 0) or rows.total x columns dataset with a "units" attribute, of
+  // which this process writes `rows`.
+  void dataset(const char* name, hid_t file_type, hid_t memory_type, const RowRuns& rows, std::size_t columns,
                const void* data, std::string_view units) {
-    const std::array<hsize_t, 2> dims{count, columns};
-    Hdf5Id space(check(H5Screate_simple(columns == 0 ? 1 : 2, dims.data(), nullptr), name), H5Sclose);
-    Hdf5Id set(
-        check(H5Dcreate2(file_.get(), name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-              name),
-        H5Dclose);
-    if (count > 0) check(H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+    Hdf5Id set(check(create_and_write_rows(file_.get(), name, file_type, memory_type, rows, columns, data,
+                                           transfer_),
+                     name),
+               H5Dclose);
     string_attribute(set.get(), "units", units);
   }
 
@@ -103,6 +103,7 @@ class SnapshotFileWriter {
 
   std::filesystem::path reported_;
   Hdf5Id file_;
+  hid_t transfer_;
   Hdf5Id vlen_string_;
 };
 
@@ -116,8 +117,11 @@ void require_arrays(const SnapshotFrame& frame) {
   }
   if (frame.bond_count > 0 && frame.bond_pairs == nullptr)
     throw std::invalid_argument("SnapshotFrame: bond_pairs is null while bond_count > 0");
+  if ((frame.particle_rows && frame.particle_rows->count() != frame.count) ||
+      (frame.bond_rows && frame.bond_rows->count() != frame.bond_count))
+    throw std::invalid_argument("SnapshotFrame: the rows to write disagree with count or bond_count");
   for (std::size_t b = 0; b < 2 * frame.bond_count; ++b) {
-    if (frame.bond_pairs[b] >= frame.count)
+    if (frame.bond_pairs[b] >= frame.total_count())
       throw std::invalid_argument("SnapshotFrame: a bond refers to a particle beyond count");
   }
   if (frame.material_count > 0 && frame.material_mass_kg == nullptr)
@@ -166,28 +170,34 @@ SnapshotSeries::SnapshotSeries(std::filesystem::path dir, std::vector<std::strin
   }
 }
 
-void SnapshotSeries::write(const SnapshotFrame& frame) {
+void SnapshotSeries::write(const SnapshotFrame& frame, const FileSharing& sharing) {
   require_arrays(frame);
-  const Entry entry{fmt::format("snapshot_{:06d}.h5", entries_.size()), frame.time_s, frame.count};
+  const Entry entry{fmt::format("snapshot_{:06d}.h5", entries_.size()), frame.time_s, frame.total_count()};
   const std::filesystem::path final_path = dir_ / entry.file_name;
-  const std::filesystem::path temporary = temporary_path_for(final_path);
+  const std::filesystem::path temporary = sharing.temporary_for(final_path);
   const std::size_t n = frame.count;
+  const RowRuns particle_rows = frame.particle_rows ? *frame.particle_rows : RowRuns::all(n);
+  const RowRuns bond_rows = frame.bond_rows ? *frame.bond_rows : RowRuns::all(frame.bond_count);
   try {
-    SnapshotFileWriter file(temporary, final_path);
+    SnapshotFileWriter file(temporary, final_path, sharing);
     interleave(xyz_buffer_, n, frame.x_m, frame.y_m, frame.z_m);
-    file.dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m");
+    file.dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, particle_rows, 3, xyz_buffer_.data(), "m");
     interleave(xyz_buffer_, n, frame.vx_m_per_s, frame.vy_m_per_s, frame.vz_m_per_s);
-    file.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m/s");
+    file.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, particle_rows, 3, xyz_buffer_.data(), "m/s");
     interleave(xyz_buffer_, n, frame.x0_m, frame.y0_m, frame.z0_m);
-    file.dataset("original_position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n, 3, xyz_buffer_.data(), "m");
-    file.dataset("id", H5T_STD_U64LE, H5T_NATIVE_UINT64, n, 0, frame.id, "1");
-    file.dataset("body", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.body, "1");
-    file.dataset("material", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.material, "1");
-    file.dataset("intact_bonds", H5T_STD_I32LE, H5T_NATIVE_INT32, n, 0, frame.intact_bonds, "1");
-    for (std::size_t i = vertex_index_.size(); i < n; ++i)
-      vertex_index_.push_back(static_cast<std::int64_t>(i));
-    file.dataset("vertex_index", H5T_STD_I64LE, H5T_NATIVE_INT64, n, 0, vertex_index_.data(), "1");
-    file.dataset("bonds", H5T_STD_U32LE, H5T_NATIVE_UINT32, frame.bond_count, 2, frame.bond_pairs, "1");
+    file.dataset("original_position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, particle_rows, 3, xyz_buffer_.data(),
+                 "m");
+    file.dataset("id", H5T_STD_U64LE, H5T_NATIVE_UINT64, particle_rows, 0, frame.id, "1");
+    file.dataset("body", H5T_STD_I32LE, H5T_NATIVE_INT32, particle_rows, 0, frame.body, "1");
+    file.dataset("material", H5T_STD_I32LE, H5T_NATIVE_INT32, particle_rows, 0, frame.material, "1");
+    file.dataset("intact_bonds", H5T_STD_I32LE, H5T_NATIVE_INT32, particle_rows, 0, frame.intact_bonds, "1");
+    vertex_index_.clear();  // each written row's own index
+    for (const auto& run : particle_rows.runs)
+      for (std::uint64_t row = run[0]; row < run[0] + run[1]; ++row)
+        vertex_index_.push_back(static_cast<std::int64_t>(row));
+    file.dataset("vertex_index", H5T_STD_I64LE, H5T_NATIVE_INT64, particle_rows, 0, vertex_index_.data(),
+                 "1");
+    file.dataset("bonds", H5T_STD_U32LE, H5T_NATIVE_UINT32, bond_rows, 2, frame.bond_pairs, "1");
     if (frame.material_mass_kg != nullptr)
       file.array_attribute("material_mass_kg", frame.material_mass_kg, frame.material_count);
     file.scalar_attribute("time_s", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &frame.time_s);
@@ -199,12 +209,14 @@ void SnapshotSeries::write(const SnapshotFrame& frame) {
     file.close();
   } catch (...) {
     std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
+    if (sharing.commits) std::filesystem::remove(temporary, ignored);
     throw;
   }
-  commit_temporary(temporary, final_path);
-
+  sharing.barrier();  // every process's rows are in the file
+  if (sharing.commits) commit_temporary(temporary, final_path);
   entries_.push_back(entry);
+  if (!sharing.commits) return;
+
   try {
     write_index();
   } catch (...) {

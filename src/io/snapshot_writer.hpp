@@ -17,6 +17,10 @@
 // references into the .h5 files. Both kinds of file are written under a temporary name and
 // renamed into place, so a reader never sees a half-written one.
 //
+// In a distributed run every rank writes its own particles into the same file (parallel HDF5,
+// io/shared_file.hpp): row = particle id, so the file is the one a single process writes, but
+// for the order of the bond rows (each rank's block of bonds follows the previous rank's).
+//
 // A series always starts a fresh index: snapshots left in `dir` by an earlier (crashed) process
 // are not read; the first write() replaces their snapshots.xdmf and frames with the same
 // number are overwritten.
@@ -27,6 +31,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "io/shared_file.hpp"
 
 namespace hvisim::io {
 
@@ -56,6 +62,14 @@ struct SnapshotFrame {
   // Particle mass of each material (kg), material_count values; optional (null: not written).
   const double* material_mass_kg = nullptr;
   std::size_t material_count = 0;
+  // The rows this process writes in a shared file (io/shared_file.hpp): `count` rows of
+  // particle_rows->total, `bond_count` rows of bond_rows->total, and bond_pairs then hold
+  // rows of the whole file. Null: this process writes every row.
+  const RowRuns* particle_rows = nullptr;
+  const RowRuns* bond_rows = nullptr;
+
+  std::size_t total_count() const { return particle_rows ? particle_rows->total : count; }
+  std::size_t total_bond_count() const { return bond_rows ? bond_rows->total : bond_count; }
 };
 
 class SnapshotSeries {
@@ -68,8 +82,10 @@ class SnapshotSeries {
   // Writes dir/snapshot_NNNNNN.h5 and rewrites dir/snapshots.xdmf, each to a
   // temporary name renamed into place. Throws std::invalid_argument if count > 0 and an array
   // is missing, std::runtime_error (naming the file) on I/O failure; the index and the
-  // frame counter then stay as before the call.
-  void write(const SnapshotFrame& frame);
+  // frame counter then stay as before the call. With a shared `sharing`, every process of
+  // its group calls write() with its own rows (frame.particle_rows, frame.bond_rows) and
+  // the committer renames the file and writes the index.
+  void write(const SnapshotFrame& frame, const FileSharing& sharing = {});
 
   // Continues a series after a restart: the first `times_s.size()` frames (already in
   // dir, with these times and particle counts) stay in the index; the next write()
@@ -95,7 +111,7 @@ class SnapshotSeries {
   std::vector<std::string> material_names_;
   std::vector<Entry> entries_;
   std::vector<double> xyz_buffer_;          // count x 3 interleaving buffer, reused across writes
-  std::vector<std::int64_t> vertex_index_;  // 0, 1, 2, ... grown to the largest count so far
+  std::vector<std::int64_t> vertex_index_;  // the row of each particle written, reused across writes
 };
 
 }  // namespace hvisim::io

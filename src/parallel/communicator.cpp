@@ -78,6 +78,13 @@ double Communicator::min(double value) const {
   return world_ ? all_reduce(value, MPI_DOUBLE, MPI_MIN) : value;
 }
 
+std::uint64_t Communicator::exclusive_sum(std::uint64_t value) const {
+  if (!world_) return 0;
+  std::uint64_t out = 0;
+  check(MPI_Exscan(&value, &out, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Exscan");
+  return rank_ == 0 ? 0 : out;  // MPI leaves rank 0's result undefined
+}
+
 std::uint64_t Communicator::sum(std::uint64_t value) const {
   return world_ ? all_reduce(value, MPI_UINT64_T, MPI_SUM) : value;
 }
@@ -227,6 +234,7 @@ Communicator Communicator::world() { return self(); }
 double Communicator::max(double value) const { return value; }
 double Communicator::min(double value) const { return value; }
 std::uint64_t Communicator::sum(std::uint64_t value) const { return value; }
+std::uint64_t Communicator::exclusive_sum(std::uint64_t) const { return 0; }
 std::int64_t Communicator::sum(std::int64_t value) const { return value; }
 double Communicator::sum(double value) const { return value; }
 bool Communicator::any(bool value) const { return value; }

@@ -46,6 +46,8 @@ class Communicator {
   double max(double value) const;
   double min(double value) const;
   std::uint64_t sum(std::uint64_t value) const;
+  // The sum of the values of the ranks before this one (0 on rank 0).
+  std::uint64_t exclusive_sum(std::uint64_t value) const;
   std::int64_t sum(std::int64_t value) const;
   double sum(double value) const;  // for diagnostics (see above)
   bool any(bool value) const;

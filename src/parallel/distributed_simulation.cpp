@@ -83,6 +83,8 @@ DistributedSimulation::DistributedSimulation(Communicator comm, const ParticleSt
     throw std::invalid_argument(fmt::format("DistributedSimulation: {} particles but bond slots for {}",
                                             whole.size(), whole_bonds.particles()));
 
+  ids_are_rows_ = true;
+  for (std::size_t i = 0; i < whole.size() && ids_are_rows_; ++i) ids_are_rows_ = whole.id[i] == i;
   boxes_ = bisect_domains(whole, comm_.size());
   BondSlots bonds = whole_bonds;
   if (table_.any_ductile() && !bonds.plastic()) bonds.enable_plasticity();
@@ -456,6 +458,15 @@ AssembledSystem DistributedSimulation::gather() const {
   }
   if (comm_.rank() != 0) return {};
   return assemble(std::move(records), table_.any_ductile());
+}
+
+AssembledSystem DistributedSimulation::owned_part() const {
+  if (!ids_are_rows_)
+    throw std::logic_error(
+        "DistributedSimulation::owned_part: the particles' ids are not their storage indices");
+  std::vector<ParticleRecord> mine;
+  owned_records(mine);
+  return assemble_part(std::move(mine), table_.any_ductile());
 }
 
 std::pair<std::uint64_t, double> DistributedSimulation::closest_pair() const {

@@ -30,9 +30,9 @@
 // the next rebuild: their slot is left empty on this rank). So
 //   halo = max(r0 + skin, r_fail + skin)   over the materials' failure lengths.
 //
-// Not yet here (docs/ARCHITECTURE.md, Distributed runs): load rebalancing (the domains are cut once, from the
-// initial positions), parallel output; the energy audit is a sum over ranks whose last bits depend on the
-// rank count (the state does not).
+// The energy audit is a sum over ranks whose last bits depend on the rank count (the
+// state's do not). Each rank builds the whole initial system and keeps its domain
+// (docs/ARCHITECTURE.md, Distributed runs, says what is still O(N) per rank).
 #pragma once
 
 #include "dem/bond_slots.hpp"
@@ -88,6 +88,13 @@ class DistributedSimulation {
 
   // Collective. The whole system on rank 0, in id order (empty on the other ranks).
   AssembledSystem gather() const;
+
+  // This rank's owned particles in id order, the bond partners as ids (assemble_part):
+  // its share of a shared output file. Needs ids_are_rows().
+  AssembledSystem owned_part() const;
+  // True if the initial system's ids were its storage indices 0..N-1 (build_system's
+  // numbering): then a particle's id is its row in the output files.
+  bool ids_are_rows() const { return ids_are_rows_; }
 
   // Collective. The particle (by id) with the closest neighbour in the last measured
   // step and that distance, over all ranks (distance infinity and id 0 if none).
@@ -164,6 +171,7 @@ class DistributedSimulation {
   std::size_t rebalances_ = 0;
   double rebalance_threshold_ = kDefaultRebalanceThreshold;
   double imbalance_seen_ = 1;
+  bool ids_are_rows_ = false;
   DistributedPhaseTimes phase_times_;
   IdIndex index_of_id_;                                   // local particles' ids -> local indices
   std::vector<ParticleRecord> records_, record_scratch_;  // redistribution buffers, kept between calls

@@ -49,38 +49,59 @@ std::vector<std::uint64_t> partner_ids_of(const ParticleState& s, const BondSlot
   return ids;
 }
 
-AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic) {
-  std::sort(records.begin(), records.end(),
-            [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; });
+namespace {
+
+// The records in id order, each partner id mapped to a slot value by `slot_of`.
+template <class SlotOf>
+AssembledSystem assemble_with(std::vector<ParticleRecord>& records, bool plastic, SlotOf slot_of) {
   const std::size_t n = records.size();
   AssembledSystem out;
   ParticleState& s = out.state;
   s.resize(n);
   out.bonds.resize(n);
   if (plastic) out.bonds.enable_plasticity();
-  std::vector<std::uint64_t> ids(n);
-  for (std::size_t i = 0; i < n; ++i) ids[i] = records[i].id;
-  IdIndex index;
-  index.build(ids);
-  const auto index_of = [&](std::uint64_t id) {
-    const std::uint32_t k = index.find(id);
-    if (k == IdIndex::kAbsent)
-      throw std::runtime_error(fmt::format("bond partner {} is not among the gathered particles", id));
-    return k;
-  };
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleRecord& r = records[i];
     store_particle(r, s, i);
     out.bonds.intact_mask[i] = r.intact_mask;
     std::uint32_t* slot = out.bonds.of(i);
     for (int b = 0; b < kMaxBondsPerParticle; ++b) {
-      slot[b] = r.partner_id[b] == kNoPartnerId ? kNoBond : index_of(r.partner_id[b]);
+      slot[b] = r.partner_id[b] == kNoPartnerId ? kNoBond : slot_of(r.partner_id[b]);
       if (plastic)
         out.bonds.plastic_m[i * kMaxBondsPerParticle + static_cast<std::size_t>(b)] = r.plastic_m[b];
     }
     if (plastic) out.bonds.plastic_heat_J[i] = r.plastic_heat_J;
   }
   return out;
+}
+
+void sort_records_by_id(std::vector<ParticleRecord>& records) {
+  std::sort(records.begin(), records.end(),
+            [](const ParticleRecord& a, const ParticleRecord& b) { return a.id < b.id; });
+}
+
+}  // namespace
+
+AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic) {
+  sort_records_by_id(records);
+  std::vector<std::uint64_t> ids(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) ids[i] = records[i].id;
+  IdIndex index;
+  index.build(ids);
+  return assemble_with(records, plastic, [&](std::uint64_t id) {
+    const std::uint32_t k = index.find(id);
+    if (k == IdIndex::kAbsent)
+      throw std::runtime_error(fmt::format("bond partner {} is not among the gathered particles", id));
+    return k;
+  });
+}
+
+AssembledSystem assemble_part(std::vector<ParticleRecord> records, bool plastic) {
+  sort_records_by_id(records);
+  return assemble_with(records, plastic, [](std::uint64_t id) {
+    if (id >= kNoBond) throw std::runtime_error(fmt::format("bond partner id {} does not fit a slot", id));
+    return static_cast<std::uint32_t>(id);
+  });
 }
 
 }  // namespace hvisim::parallel

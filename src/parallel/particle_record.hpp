@@ -59,6 +59,11 @@ struct AssembledSystem {
 };
 AssembledSystem assemble(std::vector<ParticleRecord> records, bool plastic);
 
+// A part of a system whose ids are its storage indices (0..N-1, as build_system numbers
+// them): the part's particles in id order, and the bond slots holding the partners' ids,
+// which are their storage indices in the whole system (what a shared output file stores).
+AssembledSystem assemble_part(std::vector<ParticleRecord> records, bool plastic);
+
 template <class T>
 std::vector<std::byte> to_bytes(const std::vector<T>& items) {
   static_assert(std::is_trivially_copyable_v<T>);

@@ -2,6 +2,7 @@
 # ParaView's pvpython is installed, a check that ParaView's Xdmf3 reader opens the series.
 hvisim_add_gtest(io_tests
   SOURCES atomic_file_test.cpp energy_log_test.cpp snapshot_writer_test.cpp output_dir_test.cpp
+          shared_file_test.cpp
   LIBS hvisim_io hdf5::hdf5)
 
 # Writes the deterministic series of test_series.hpp for the Python checks below.

@@ -91,6 +91,39 @@ TEST(ParticleRecords, AssemblingTheRecordsOfASystemGivesItBack) {
   EXPECT_THROW(parallel::from_bytes<parallel::ParticleRecord>(cut), std::runtime_error);
 }
 
+TEST(ParticleRecords, APartKeepsItsPartnersAsTheirRowsInTheWholeSystem) {
+  const BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  const std::vector<std::uint64_t> ids = parallel::partner_ids_of(sys.state, sys.bonds);
+  std::vector<parallel::ParticleRecord> records;  // every third particle, in reverse
+  for (std::size_t i = sys.state.size(); i-- > 0;)
+    if (i % 3 == 1) records.push_back(parallel::make_record(sys.state, sys.bonds, ids, i));
+  const parallel::AssembledSystem part = parallel::assemble_part(records, false);
+  ASSERT_EQ(part.state.size(), records.size());
+  for (std::size_t k = 0; k < part.state.size(); ++k) {
+    const std::size_t i = 3 * k + 1;  // build_system numbers ids as storage indices
+    ASSERT_EQ(part.state.id[k], i);
+    EXPECT_EQ(part.state.x_m[k], sys.state.x_m[i]);
+    for (int b = 0; b < kMaxBondsPerParticle; ++b) EXPECT_EQ(part.bonds.of(k)[b], sys.bonds.of(i)[b]);
+    EXPECT_EQ(part.bonds.intact_mask[k], sys.bonds.intact_mask[i]);
+  }
+}
+
+TEST(DistributedEngine, OneRanksOwnedPartIsTheWholeSystem) {
+  const BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  const parallel::DistributedSimulation sim(parallel::Communicator::self(), sys.state, sys.bonds, sys.table,
+                                            1e-10, 0.2);
+  ASSERT_TRUE(sim.ids_are_rows());
+  const parallel::AssembledSystem part = sim.owned_part();
+  EXPECT_EQ(part.state.id, sys.state.id);
+  EXPECT_EQ(part.bonds.partner, sys.bonds.partner);
+  ParticleState renumbered = sys.state;
+  for (auto& id : renumbered.id) ++id;  // ids no longer rows: no shared files from this system
+  const parallel::DistributedSimulation other(parallel::Communicator::self(), renumbered, sys.bonds,
+                                              sys.table, 1e-10, 0.2);
+  EXPECT_FALSE(other.ids_are_rows());
+  EXPECT_THROW((void)other.owned_part(), std::logic_error);
+}
+
 TEST(DistributedEngine, OneRankGivesTheSingleProcessBitsForBrittleAndDuctileBonds) {
   for (BondModel bond : {BondModel::brittle, BondModel::ductile}) {
     const testing::ComparedRuns r =

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # `hvisim run` on MPI ranks ends bit for bit where a single process does, and a
 # checkpoint written on 4 ranks resumes on 2 (and one written on 2 on a single
-# process) to the same end state. Usage: mpi_run_check.sh HVISIM MPIEXEC PYTHON WORKDIR
+# process, and one after a kill mid-checkpoint on 2 ranks) to the same end state, with
+# the same snapshot and checkpoint files. Usage: mpi_run_check.sh HVISIM MPIEXEC PYTHON WORKDIR
 set -euo pipefail
 hvisim="$1" mpiexec="$2" python="$3" work="$4"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# The same snapshot and checkpoint files, dataset by dataset (written by every rank
+# together where HDF5 is the parallel library, else by rank 0 alone).
+same_files() { "$python" "$here/compare_run_files.py" "$1" "$2" || { echo "FAIL: $2 holds other files than $1"; exit 1; }; }
 rm -rf "$work"
 mkdir -p "$work"
 # The tiny Whipple shield: the rear wall sleeps, then wakes near step 2000 of about 3000.
@@ -24,6 +28,7 @@ echo "2 ranks: $got (ranks $(field "$work/two" ranks), imbalance $(field "$work/
 [ "$(field "$work/two" ranks)" = 2 ] || { echo "FAIL: summary.json does not say 2 ranks"; exit 1; }
 [ "$(field "$work/two" snapshots)" = "$(field "$work/one" snapshots)" ] || { echo "FAIL: snapshot count"; exit 1; }
 [ -f "$work/two/analysis.json" ] || { echo "FAIL: no analysis.json"; exit 1; }
+same_files "$work/one" "$work/two"
 
 # Interrupted on 4 ranks (SIGINT at step 1000, the wall still asleep), resumed on 2.
 set +e
@@ -35,6 +40,7 @@ mpi 2 "$hvisim" run -q --resume "$work/four" -j 1
 got="$(field "$work/four" state_checksum)"
 echo "4 ranks, interrupted, resumed on 2: $got"
 [ "$got" = "$want" ] || { echo "FAIL: 4 -> 2 ranks ends elsewhere"; exit 1; }
+same_files "$work/one" "$work/four"
 
 # Interrupted on 2 ranks after the wall woke, resumed as a single process.
 set +e
@@ -46,4 +52,19 @@ set -e
 got="$(field "$work/back" state_checksum)"
 echo "2 ranks, interrupted, resumed on one process: $got"
 [ "$got" = "$want" ] || { echo "FAIL: 2 ranks -> 1 process ends elsewhere"; exit 1; }
+same_files "$work/one" "$work/back"
+# Killed on 2 ranks half-way through writing the checkpoint of step 1178 (every rank
+# exits with the shared file half-written), resumed on 2 from the one before.
+set +e
+HVISIM_FAULT_INJECT=checkpoint-write@1178 mpi 2 "$hvisim" run -q -j 1 "$scenario" -o "$work/killed" 2>/dev/null
+status=$?
+set -e
+[ "$status" -ne 0 ] || { echo "FAIL: the killed 2-rank run exited 0"; exit 1; }
+[ ! -e "$work/killed/checkpoints/checkpoint_000000001178.h5" ] || { echo "FAIL: a half-written checkpoint is in place"; exit 1; }
+rm -f "$work"/killed/checkpoints/.checkpoint_*.tmp.*  # what the killed ranks left
+mpi 2 "$hvisim" run -q --resume "$work/killed" -j 1
+got="$(field "$work/killed" state_checksum)"
+echo "2 ranks, killed while writing a checkpoint, resumed on 2: $got"
+[ "$got" = "$want" ] || { echo "FAIL: killed -> resumed ends elsewhere"; exit 1; }
+same_files "$work/one" "$work/killed"
 echo "ok"
