@@ -111,12 +111,16 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
   sort_by_id(owned, record_scratch_);
 
   // Ghosts: each owned particle within the halo of another rank's domain is sent there.
+  // Only the ranks whose boxes come within the halo of this one can be such a rank (the
+  // margin keeps rounding in the box gap from leaving one out; each is tested exactly).
   const double halo2 = halo_m_ * halo_m_;
+  const std::vector<int> near = ranks_within(boxes_, comm_.rank(), halo_m_ * (1 + 1e-6));
   std::vector<std::vector<GhostRecord>> ghosts_out(ranks);
   std::vector<std::vector<std::uint32_t>> sent_owned(ranks);  // index into `owned`
   for (std::size_t k = 0; k < owned.size(); ++k)
-    for (std::size_t r = 0; r < ranks; ++r)
-      if (r != me && boxes_[r].distance_squared(owned[k].x[0], owned[k].x[1], owned[k].x[2]) < halo2) {
+    for (const int rank : near)
+      if (const auto r = static_cast<std::size_t>(rank);
+          boxes_[r].distance_squared(owned[k].x[0], owned[k].x[1], owned[k].x[2]) < halo2) {
         ghosts_out[r].push_back(ghost_of(owned[k]));
         sent_owned[r].push_back(static_cast<std::uint32_t>(k));
       }

@@ -101,6 +101,21 @@ std::vector<DomainBox> bisect_domains(const ParticleState& s, int ranks) {
   return boxes;
 }
 
+std::vector<int> ranks_within(const std::vector<DomainBox>& boxes, int rank, double distance_m) {
+  const DomainBox& mine = boxes.at(static_cast<std::size_t>(rank));
+  std::vector<int> near;
+  for (std::size_t r = 0; r < boxes.size(); ++r) {
+    if (static_cast<int>(r) == rank) continue;
+    double gap2 = 0;  // the boxes' gap along each axis (0 where they overlap); faces may be infinite
+    for (int a = 0; a < 3; ++a) {
+      const double gap = std::max({boxes[r].lo[a] - mine.hi[a], mine.lo[a] - boxes[r].hi[a], 0.0});
+      gap2 += gap * gap;
+    }
+    if (gap2 < distance_m * distance_m) near.push_back(static_cast<int>(r));
+  }
+  return near;
+}
+
 int owner_of(const std::vector<DomainBox>& boxes, double x, double y, double z) {
   for (std::size_t r = 0; r < boxes.size(); ++r)
     if (boxes[r].contains(x, y, z)) return static_cast<int>(r);

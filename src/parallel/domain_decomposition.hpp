@@ -27,6 +27,11 @@ struct DomainBox {
 // the same boxes from the same state.
 std::vector<DomainBox> bisect_domains(const ParticleState& state, int ranks);
 
+// The ranks other than `rank` whose boxes come closer than `distance_m` to its box
+// (ascending): the only ranks that can need ghosts of its particles within that
+// distance, or send it theirs.
+std::vector<int> ranks_within(const std::vector<DomainBox>& boxes, int rank, double distance_m);
+
 // The rank whose box holds the point; throws if none does (a NaN position).
 int owner_of(const std::vector<DomainBox>& boxes, double x, double y, double z);
 

@@ -8,6 +8,7 @@
 #include "distributed_run.hpp"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,6 +40,37 @@ TEST(Domains, BisectionTilesSpaceAndBalancesTheCounts) {
   }
   EXPECT_THROW(parallel::owner_of(parallel::bisect_domains(s, 2), std::nan(""), 0, 0), std::runtime_error);
   EXPECT_THROW(parallel::bisect_domains(s, 0), std::invalid_argument);
+}
+
+TEST(Domains, NearRanksHoldEveryBoxWithinReachOfAnOwnedParticle) {
+  const BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  const ParticleState& s = sys.state;
+  const std::vector<DomainBox> boxes = parallel::bisect_domains(s, 7);
+  const double reach_m = 2.5 * sys.table.r0_m;
+  std::vector<std::vector<int>> near(boxes.size());
+  for (int r = 0; r < 7; ++r) near[static_cast<std::size_t>(r)] = parallel::ranks_within(boxes, r, reach_m);
+  const auto holds = [](const std::vector<int>& list, int r) {
+    return std::find(list.begin(), list.end(), r) != list.end();
+  };
+  std::size_t tested = 0;
+  for (int a = 0; a < 7; ++a) {
+    EXPECT_FALSE(holds(near[static_cast<std::size_t>(a)], a));
+    for (int b = 0; b < 7; ++b)  // symmetric
+      EXPECT_EQ(holds(near[static_cast<std::size_t>(a)], b), holds(near[static_cast<std::size_t>(b)], a));
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const int owner = parallel::owner_of(boxes, s.x_m[i], s.y_m[i], s.z_m[i]);
+    for (int r = 0; r < 7; ++r)
+      if (r != owner && boxes[static_cast<std::size_t>(r)].distance_squared(s.x_m[i], s.y_m[i], s.z_m[i]) <
+                            reach_m * reach_m) {
+        EXPECT_TRUE(holds(near[static_cast<std::size_t>(owner)], r)) << "particle " << i << ", rank " << r;
+        ++tested;
+      }
+  }
+  EXPECT_GT(tested, 0u);
+  // Two domains touch: each is the other's near rank.
+  const std::vector<DomainBox> two = parallel::bisect_domains(s, 2);
+  EXPECT_EQ(parallel::ranks_within(two, 0, reach_m), std::vector<int>{1});
 }
 
 TEST(Domains, DistanceToABoxIsZeroInsideAndEuclideanOutside) {
