@@ -2,7 +2,7 @@
 # Built with MPI when CMake finds it (HVISIM_HAS_MPI); without, the same code runs
 # on a single rank.
 add_library(hvisim_parallel communicator.cpp domain_decomposition.cpp particle_record.cpp
-            distributed_simulation.cpp shared_output.cpp)
+            distributed_simulation.cpp distributed_bisection.cpp shared_output.cpp)
 target_include_directories(hvisim_parallel PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hvisim_parallel PUBLIC hvisim_dem hvisim_io PRIVATE hvisim_core fmt::fmt hvisim_warnings)
 if(HVISIM_HAS_MPI)

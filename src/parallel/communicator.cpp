@@ -125,6 +125,13 @@ void Communicator::max(std::vector<std::uint8_t>& values) const {
         "MPI_Allreduce");
 }
 
+void Communicator::sum(std::vector<std::uint64_t>& values) const {
+  if (!world_ || values.empty()) return;
+  check(MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_UINT64_T, MPI_SUM,
+                      MPI_COMM_WORLD),
+        "MPI_Allreduce");
+}
+
 RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   if (to_rank.size() != static_cast<std::size_t>(size_))
     throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");
@@ -241,6 +248,7 @@ bool Communicator::any(bool value) const { return value; }
 void Communicator::max(std::vector<double>&) const {}
 void Communicator::min(std::vector<double>&) const {}
 void Communicator::max(std::vector<std::uint8_t>&) const {}
+void Communicator::sum(std::vector<std::uint64_t>&) const {}
 RankBuffers Communicator::exchange(RankBuffers to_rank) const {
   if (to_rank.size() != 1)
     throw std::invalid_argument("Communicator::exchange: one buffer per rank expected");

@@ -55,6 +55,7 @@ class Communicator {
   void max(std::vector<double>& values) const;
   void min(std::vector<double>& values) const;
   void max(std::vector<std::uint8_t>& values) const;
+  void sum(std::vector<std::uint64_t>& values) const;
 
   // Sends to_rank[r] to rank r (to_rank.size() == size()) and returns what each rank
   // sent to this one (MPI_Alltoallv); the buffer to this rank itself is moved across.

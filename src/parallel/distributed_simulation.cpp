@@ -1,5 +1,7 @@
 #include "parallel/distributed_simulation.hpp"
 
+#include "parallel/distributed_bisection.hpp"
+
 #include "core/fault_injection.hpp"
 #include "dem/deterministic_sum.hpp"
 #include "dem/verlet_drift.hpp"
@@ -214,32 +216,17 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
 }
 
 void DistributedSimulation::rebalance() {
-  // Every rank gets every particle's position and id (32 bytes each) and cuts the same
-  // domains from them: simple, and O(N) memory per rank while it lasts [ours; a
-  // distributed bisection by sampled medians would replace it for very large N].
-  struct Point {
-    std::uint64_t id;
-    double x, y, z;
-  };
-  std::vector<Point> mine;
-  mine.reserve(owned_);
+  // The owned positions only: the bisection finds the cuts by reductions
+  // (distributed_bisection.hpp), with the boxes bisect_domains would cut from all of them.
+  std::vector<double> x, y, z;
+  x.reserve(owned_), y.reserve(owned_), z.reserve(owned_);
   for (std::size_t i = 0; i < local_.size(); ++i)
-    if (!ghost_[i]) mine.push_back({local_.id[i], local_.x_m[i], local_.y_m[i], local_.z_m[i]});
-  std::vector<std::byte> all;
-  for (const auto& part : comm_.gather(to_bytes(mine), 0)) all.insert(all.end(), part.begin(), part.end());
-  const std::vector<Point> points = from_bytes<Point>(comm_.broadcast(std::move(all), 0));
-  ParticleState positions;
-  positions.id.resize(points.size());
-  positions.x_m.resize(points.size());
-  positions.y_m.resize(points.size());
-  positions.z_m.resize(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    positions.id[k] = points[k].id;
-    positions.x_m[k] = points[k].x;
-    positions.y_m[k] = points[k].y;
-    positions.z_m[k] = points[k].z;
-  }
-  boxes_ = bisect_domains(positions, comm_.size());
+    if (!ghost_[i]) {
+      x.push_back(local_.x_m[i]);
+      y.push_back(local_.y_m[i]);
+      z.push_back(local_.z_m[i]);
+    }
+  boxes_ = bisect_domains_distributed(comm_, x, y, z, comm_.size());
   ++rebalances_;
 }
 

@@ -1,5 +1,6 @@
 // The distributed engine on one rank (no MPI needed): the same bits as the
 // single-process engine, and its building blocks (domains, particle records).
+#include "parallel/distributed_bisection.hpp"
 #include "parallel/distributed_simulation.hpp"
 #include "parallel/domain_decomposition.hpp"
 #include "parallel/id_index.hpp"
@@ -40,6 +41,40 @@ TEST(Domains, BisectionTilesSpaceAndBalancesTheCounts) {
   }
   EXPECT_THROW(parallel::owner_of(parallel::bisect_domains(s, 2), std::nan(""), 0, 0), std::runtime_error);
   EXPECT_THROW(parallel::bisect_domains(s, 0), std::invalid_argument);
+}
+
+void expect_same_boxes(const std::vector<DomainBox>& a, const std::vector<DomainBox>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t r = 0; r < a.size(); ++r)
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_EQ(a[r].lo[axis], b[r].lo[axis]) << "box " << r << ", axis " << axis;
+      EXPECT_EQ(a[r].hi[axis], b[r].hi[axis]) << "box " << r << ", axis " << axis;
+    }
+}
+
+TEST(Domains, TheDistributedBisectionCutsTheSameBoxes) {
+  // A lattice (many particles on each plane) and a scattered cloud (every coordinate
+  // its own): the plane search must find bisect_domains' cuts in both.
+  BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  ParticleState cloud = sys.state;
+  std::uint64_t h = 12345;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    for (double* v : {&cloud.x_m[i], &cloud.y_m[i], &cloud.z_m[i]}) {
+      h = h * 6364136223846793005ull + 1442695040888963407ull;
+      *v += 1e-3 * static_cast<double>(h >> 11) / 9007199254740992.0;
+    }
+  for (const ParticleState* s : {&sys.state, &cloud})
+    for (int domains : {1, 2, 3, 4, 7, 16}) {
+      SCOPED_TRACE(domains);
+      expect_same_boxes(parallel::bisect_domains_distributed(parallel::Communicator::self(), s->x_m, s->y_m,
+                                                             s->z_m, domains),
+                        parallel::bisect_domains(*s, domains));
+    }
+  // No particles at all: boxes that still tile space.
+  const std::vector<double> none;
+  const auto empty =
+      parallel::bisect_domains_distributed(parallel::Communicator::self(), none, none, none, 3);
+  expect_same_boxes(empty, parallel::bisect_domains(ParticleState{}, 3));
 }
 
 TEST(Domains, NearRanksHoldEveryBoxWithinReachOfAnOwnedParticle) {

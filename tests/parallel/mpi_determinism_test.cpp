@@ -1,6 +1,7 @@
 // Run under mpiexec with 1, 2 and 4 ranks (tests/parallel/CMakeLists.txt): the
 // distributed engine ends bit for bit where the single-process engine does.
 #include "parallel/communicator.hpp"
+#include "parallel/distributed_bisection.hpp"
 
 #include "distributed_run.hpp"
 
@@ -62,6 +63,30 @@ TEST(Mpi, RebalancingAtEveryRedistributionChangesNoBit) {
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
   }
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
+}
+
+TEST(Mpi, TheDistributedBisectionOfTheRanksPartsCutsTheWholeSystemsBoxes) {
+  const parallel::Communicator world = parallel::Communicator::world();
+  const BuiltSystem sys = build_system(testing::small_impact(BondModel::brittle));
+  const ParticleState& s = sys.state;
+  // Each rank holds a strided share (not a spatial one): the cuts depend on the union only.
+  std::vector<double> x, y, z;
+  for (std::size_t i = static_cast<std::size_t>(world.rank()); i < s.size();
+       i += static_cast<std::size_t>(world.size())) {
+    x.push_back(s.x_m[i]);
+    y.push_back(s.y_m[i]);
+    z.push_back(s.z_m[i]);
+  }
+  for (int domains : {world.size(), 5}) {
+    const auto got = parallel::bisect_domains_distributed(world, x, y, z, domains);
+    const auto want = parallel::bisect_domains(s, domains);
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t r = 0; r < got.size(); ++r)
+      for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_EQ(got[r].lo[axis], want[r].lo[axis]) << domains << " domains, box " << r;
+        EXPECT_EQ(got[r].hi[axis], want[r].hi[axis]) << domains << " domains, box " << r;
+      }
+  }
 }
 
 TEST(Mpi, BrittleImpactIsBitwiseTheSingleProcessRun) { expect_same_as_one_process(BondModel::brittle); }
