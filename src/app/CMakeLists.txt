@@ -1,5 +1,5 @@
 # hvisim_app: the subcommands, as a library so that tests can call them directly.
-add_library(hvisim_app run_plan.cpp run_report.cpp prepared_run.cpp progress.cpp check_command.cpp run_command.cpp run_session.cpp run_engine.cpp
+add_library(hvisim_app run_plan.cpp run_report.cpp prepared_run.cpp progress.cpp check_command.cpp run_command.cpp run_session.cpp run_engine.cpp output_part.cpp
             interrupt.cpp instability_guard.cpp analysis_output.cpp analyze_command.cpp bench_command.cpp materials_command.cpp calibrate_command.cpp
             sweep_command.cpp ballistic_limit_command.cpp validate_command.cpp)
 target_include_directories(hvisim_app PUBLIC ${PROJECT_SOURCE_DIR}/src)

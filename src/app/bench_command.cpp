@@ -1,11 +1,13 @@
 // hvisim bench: the fixed impact scene, timed. Prints a table, or JSON with --json.
 #include "app/commands.hpp"
+#include "app/output_part.hpp"
 #include "app/progress.hpp"
 #include "app/run_session.hpp"
 
 #include "bench/bench_run.hpp"
 #include "core/process_memory.hpp"
 #include "io/snapshot_writer.hpp"
+#include "parallel/shared_output.hpp"
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -70,6 +72,9 @@ void print_distributed_table(const BenchResult& r) {
              share(r.communication_s), r.redistributions);
   fmt::print("           reductions      {:8.3f} s  {:5.1f} %  (includes waiting for slower ranks)\n",
              r.reductions_s, share(r.reductions_s));
+  fmt::print("           output          {:8.3f} s  (one snapshot after the steps, {})\n", r.output_s,
+             parallel::SharedOutput::available() ? "every rank writing its own particles"
+                                                 : "gathered and written by rank 0");
   fmt::print(
       "domains    imbalance {:.3f} (largest / mean owned), {:.3f} ghosts per particle, {} rebalances\n",
       r.imbalance, r.ghosts_per_owned, r.rebalances);
@@ -143,19 +148,28 @@ int bench_command(const BenchCommandOptions& options) {
       else
         progress->finish(done, time_s);
     };
-  // The output phase writes one snapshot into a temporary folder, removed afterwards.
+  // The output phase writes one snapshot into a temporary folder (named after rank 0's
+  // process, the same on every rank), removed afterwards.
+  const parallel::Communicator world = parallel::Communicator::world();
+  const bool distributed = world.size() > 1;
   const std::filesystem::path out_dir =
-      std::filesystem::temp_directory_path() / fmt::format("hvisim-bench-{}", ::getpid());
-  if (options.output)
+      std::filesystem::temp_directory_path() /
+      fmt::format("hvisim-bench-{}", world.broadcast_value(static_cast<long>(::getpid()), 0));
+  const std::vector<std::string> body_names{"projectile", "plate1"};
+  const std::vector<std::string> material_names{o.scene == BenchSceneKind::lammps ? "lj" : "Al6061-T6"};
+  if (options.output && !distributed)
     o.write_output = [&](const Simulation& sim) {
-      io::SnapshotSeries series(out_dir, {"projectile", "plate1"},
-                                {o.scene == BenchSceneKind::lammps ? "lj" : "Al6061-T6"});
+      io::SnapshotSeries series(out_dir, body_names, material_names);
       SnapshotScratch scratch;
       series.write(snapshot_frame(sim, scratch));
     };
-  const parallel::Communicator world = parallel::Communicator::world();
-  const bool distributed = world.size() > 1;
-  if (distributed) o.write_output = nullptr;  // no parallel output yet: the output phase is not timed
+  if (options.output && distributed)  // every rank its own particles (shared files), or rank 0 alone
+    o.write_distributed_output = [&](const parallel::DistributedSimulation& sim) {
+      DistributedOutput output(sim);
+      io::SnapshotSeries series(out_dir, body_names, material_names);
+      SnapshotScratch scratch;
+      write_snapshot_part(series, output.part(sim), sim.table(), sim.steps_done(), sim.time_s(), scratch);
+    };
   BenchResult r;
   try {
     r = distributed ? run_bench_distributed(o, world) : run_bench(o);
@@ -170,7 +184,7 @@ int bench_command(const BenchCommandOptions& options) {
     return kExitRunFailed;
   }
   std::error_code ignored;
-  std::filesystem::remove_all(out_dir, ignored);
+  if (world.rank() == 0) std::filesystem::remove_all(out_dir, ignored);  // rank 0 commits the file last
   if (world.rank() != 0) return kExitOk;
   if (options.json)
     fmt::print("{}\n", to_json(r).dump(2));

@@ -1,7 +1,6 @@
 #include "app/run_engine.hpp"
 
 #include "parallel/distributed_simulation.hpp"
-#include "parallel/shared_output.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -42,8 +41,7 @@ class SingleProcessEngine final : public ForwardingEngine<Simulation> {
   int ranks() const override { return 1; }
   std::size_t particles() const override { return sim_.state().size(); }
   WholeSystem whole() override { return {&sim_.state(), &sim_.bonds()}; }
-  OutputPart output_part() override { return {&sim_.state(), &sim_.bonds(), nullptr, nullptr}; }
-  io::RowRuns bond_rows(std::uint64_t local) const override { return io::RowRuns::all(local); }
+  OutputPart output_part() override { return {&sim_.state(), &sim_.bonds(), nullptr, nullptr, {}}; }
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,
                                               const std::vector<std::string>& body_names) override {
@@ -63,10 +61,8 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
                     std::uint64_t broken_slots)
       : ForwardingEngine(comm, state, bonds, table, dt_s, skin_fraction, steps_done, broken_slots),
         comm_(comm),
-        particles_(state.size()) {
-    if (parallel::SharedOutput::available() && sim_.ids_are_rows())
-      shared_ = std::make_unique<parallel::SharedOutput>(comm_);
-  }
+        particles_(state.size()),
+        output_(sim_) {}
 
   bool writes() const override { return comm_.rank() == 0; }
   int ranks() const override { return comm_.size(); }
@@ -78,19 +74,7 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
     return {&gathered_.state, &gathered_.bonds};
   }
 
-  OutputPart output_part() override {
-    if (!shared_) {
-      const WholeSystem w = whole();
-      return {w.state, w.bonds, nullptr, nullptr};
-    }
-    part_ = sim_.owned_part();
-    rows_ = io::RowRuns::of_rows(part_.state.id, particles_);
-    return {&part_.state, &part_.bonds, &rows_, &shared_->sharing()};
-  }
-
-  io::RowRuns bond_rows(std::uint64_t local) const override {
-    return io::RowRuns::block(comm_.exclusive_sum(local), local, comm_.sum(local));
-  }
+  OutputPart output_part() override { return output_.part(sim_); }
 
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,
@@ -128,9 +112,7 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
   parallel::Communicator comm_;
   std::size_t particles_;
   parallel::AssembledSystem gathered_;
-  std::unique_ptr<parallel::SharedOutput> shared_;  // null: rank 0 writes the gathered system
-  parallel::AssembledSystem part_;                  // this rank's particles, for shared files
-  io::RowRuns rows_;
+  DistributedOutput output_;
 };
 
 }  // namespace

@@ -3,14 +3,11 @@
 // One time loop (run_session.cpp) drives both. Calls marked collective are made by
 // every rank in the same order; on a single process they are plain calls.
 //
-// Output in a distributed run [ours]: with parallel HDF5 (parallel/shared_output.hpp)
-// every rank writes its own particles into each snapshot and checkpoint, at the rows
-// given by their ids, so the files are a single process's (but for the order of the
-// snapshot's bond rows) and a checkpoint resumes on any number of ranks. Without it,
-// rank 0 writes the files alone from the whole system gathered in id order.
+// Output: app/output_part.hpp.
 #pragma once
 
 #include "app/instability_guard.hpp"
+#include "app/output_part.hpp"
 #include "dem/simulation.hpp"
 #include "io/shared_file.hpp"
 #include "parallel/communicator.hpp"
@@ -27,14 +24,6 @@ namespace hvisim {
 struct WholeSystem {
   const ParticleState* state = nullptr;
   const BondSlots* bonds = nullptr;
-};
-
-// This process's share of the run's particle files (snapshots and checkpoints).
-struct OutputPart {
-  const ParticleState* state = nullptr;      // null: this process writes nothing
-  const BondSlots* bonds = nullptr;          // with rows: the partners are rows (ids) of the whole system
-  const io::RowRuns* rows = nullptr;         // the particles' rows in the files; null: all rows
-  const io::FileSharing* sharing = nullptr;  // the group writing each file together; null: alone
 };
 
 class RunEngine {
@@ -64,9 +53,6 @@ class RunEngine {
   // Collective. What this process writes of the particle files; valid until the next
   // call of step(), whole() or output_part().
   virtual OutputPart output_part() = 0;
-  // Collective, where output_part() gives rows: this process's block of the bond rows of
-  // a snapshot in which it writes `local` bonds.
-  virtual io::RowRuns bond_rows(std::uint64_t local) const = 0;
 
   // Collective. The instability guard over the whole system after a measured step;
   // the same answer on every rank.

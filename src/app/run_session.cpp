@@ -90,19 +90,24 @@ std::filesystem::path checkpoint_session(RunSession& session) {
   return session.last_checkpoint;
 }
 
-void write_snapshot(RunSession& session, SnapshotScratch& scratch) {
-  RunEngine& engine = *session.engine;
-  const OutputPart part = engine.output_part();
+void write_snapshot_part(io::SnapshotSeries& series, const OutputPart& part, const InteractionTable& table,
+                         std::int64_t step, double time_s, SnapshotScratch& scratch) {
   if (!part.state) return;
-  io::SnapshotFrame frame = snapshot_frame(*part.state, *part.bonds, engine.table(), engine.steps_done(),
-                                           engine.time_s(), scratch, part.rows != nullptr);
+  io::SnapshotFrame frame =
+      snapshot_frame(*part.state, *part.bonds, table, step, time_s, scratch, part.rows != nullptr);
   io::RowRuns bond_rows;
   if (part.rows) {
-    bond_rows = engine.bond_rows(frame.bond_count);
+    bond_rows = part.bond_rows(frame.bond_count);
     frame.particle_rows = part.rows;
     frame.bond_rows = &bond_rows;
   }
-  session.snapshots->write(frame, part.sharing ? *part.sharing : io::FileSharing{});
+  series.write(frame, part.sharing ? *part.sharing : io::FileSharing{});
+}
+
+void write_snapshot(RunSession& session, SnapshotScratch& scratch) {
+  RunEngine& engine = *session.engine;
+  write_snapshot_part(*session.snapshots, engine.output_part(), engine.table(), engine.steps_done(),
+                      engine.time_s(), scratch);
 }
 
 namespace {

@@ -67,6 +67,10 @@ io::SnapshotFrame snapshot_frame(const ParticleState& state, const BondSlots& bo
                                  const InteractionTable& table, std::int64_t step, double time_s,
                                  SnapshotScratch& scratch, bool rows_are_ids = false);
 io::SnapshotFrame snapshot_frame(const Simulation& sim, SnapshotScratch& scratch);
+// Writes one snapshot of `part` into `series`: collective where part.sharing is shared;
+// nothing where part.state is null.
+void write_snapshot_part(io::SnapshotSeries& series, const OutputPart& part, const InteractionTable& table,
+                         std::int64_t step, double time_s, SnapshotScratch& scratch);
 
 // Collective. Writes a snapshot of the session's current state (on the writing rank).
 void write_snapshot(RunSession& session, SnapshotScratch& scratch);

@@ -129,6 +129,11 @@ BenchResult run_bench_distributed(const BenchOptions& o, const parallel::Communi
   const std::size_t peak = peak_resident_bytes();
   r.bytes_per_particle =
       per_particle(comm.sum(peak > resident_before ? static_cast<double>(peak - resident_before) : 0.0), n);
+  if (o.write_distributed_output) {
+    const Clock::time_point output_start = Clock::now();
+    o.write_distributed_output(sim);
+    r.output_s = comm.max(seconds_since(output_start));
+  }
   const parallel::AssembledSystem whole = sim.gather();
   if (comm.rank() == 0) r.state_checksum = state_checksum(whole.state);
   return r;

@@ -13,6 +13,10 @@
 
 namespace hvisim {
 
+namespace parallel {
+class DistributedSimulation;
+}
+
 struct BenchOptions {
   BenchSceneKind scene = BenchSceneKind::aluminium;
   std::size_t particles = 0;  // 0: the reference size (kReferenceParticles)
@@ -20,6 +24,8 @@ struct BenchOptions {
   bool bonds = true;  // false: repulsion only
   // Called once after the last step and timed as the output phase (e.g. one snapshot); may be empty.
   std::function<void(const Simulation&)> write_output;
+  // The same for a distributed run, called on every rank (collective); may be empty.
+  std::function<void(const parallel::DistributedSimulation&)> write_distributed_output;
   // Called every 10 steps with (steps done, simulated time since the start); may be empty.
   std::function<void(std::int64_t, double)> progress;
 };

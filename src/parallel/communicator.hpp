@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace hvisim::parallel {
@@ -71,6 +73,16 @@ class Communicator {
 
   // Rank `root`'s bytes on every rank.
   std::vector<std::byte> broadcast(std::vector<std::byte> bytes, int root) const;
+  // Rank `root`'s value (trivially copyable) on every rank.
+  template <class T>
+  T broadcast_value(T value, int root) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::vector<std::byte> bytes(sizeof value);
+    std::memcpy(bytes.data(), &value, sizeof value);
+    bytes = broadcast(std::move(bytes), root);
+    std::memcpy(&value, bytes.data(), sizeof value);
+    return value;
+  }
 
   // Ends every rank with `exit_code` (MPI_Abort), for an error on one rank that the
   // others cannot know of: they would otherwise wait in the next collective for ever.

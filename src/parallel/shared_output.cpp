@@ -3,7 +3,6 @@
 #include <hdf5.h>
 #include <unistd.h>
 
-#include <cstring>
 #include <stdexcept>
 
 #ifdef HVISIM_HAS_PARALLEL_HDF5
@@ -31,11 +30,7 @@ SharedOutput::SharedOutput(const Communicator& comm) {
     throw std::runtime_error("cannot set up parallel HDF5 (MPI-IO) for the output files");
   sharing_.commits = comm.rank() == 0;
   // The committer's pid names the temporary file that every rank opens.
-  const long pid = static_cast<long>(::getpid());
-  std::vector<std::byte> bytes(sizeof pid);
-  std::memcpy(bytes.data(), &pid, sizeof pid);
-  bytes = comm.broadcast(std::move(bytes), 0);
-  std::memcpy(&sharing_.committer_pid, bytes.data(), sizeof pid);
+  sharing_.committer_pid = comm.broadcast_value(static_cast<long>(::getpid()), 0);
   sharing_.wait_for_all = [comm] { (void)comm.max(0.0); };
 #else
   (void)comm;
