@@ -131,13 +131,13 @@ void resume(RunSession& s, const parallel::Communicator& world) {
   s.energy_log.emplace(io::EnergyLog::continue_after(s.dir / "energy.csv", c.time_s));
 }
 
-// Collective (the final audit, the imbalance and the whole state); the writing rank writes.
+// Collective (the final audit, the imbalance and the state checksum); the writing rank writes.
 void write_summary(const RunSession& s, const RunOptions& options, int threads) {
   RunEngine& sim = *s.engine;
   const RunStatistics& st = s.statistics;
   const EnergyAudit final_audit = sim.audit();
   const double imbalance = sim.imbalance();
-  const WholeSystem whole = sim.whole();
+  const std::string checksum = sim.state_checksum();
   if (!sim.writes()) return;
   nlohmann::json summary;
   summary["hvisim_version"] = HVISIM_VERSION;
@@ -168,7 +168,7 @@ void write_summary(const RunSession& s, const RunOptions& options, int threads) 
   summary["closest_approach_estimate_over_r0"] =
       s.prepared.plan.automatic.closest_approach_m / sim.table().r0_m;
   summary["snapshots"] = s.snapshots->frames_written();
-  summary["state_checksum"] = state_checksum(*whole.state);
+  summary["state_checksum"] = checksum;
   io::write_file_atomically(s.dir / "summary.json", summary.dump(2) + "\n");
   if (!options.quiet)
     fmt::print(stderr,

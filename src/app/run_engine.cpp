@@ -42,6 +42,7 @@ class SingleProcessEngine final : public ForwardingEngine<Simulation> {
   std::size_t particles() const override { return sim_.state().size(); }
   WholeSystem whole() override { return {&sim_.state(), &sim_.bonds()}; }
   OutputPart output_part() override { return {&sim_.state(), &sim_.bonds(), nullptr, nullptr, {}}; }
+  std::string state_checksum() override { return hvisim::state_checksum(sim_.state()); }
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,
                                               const std::vector<std::string>& body_names) override {
@@ -75,6 +76,7 @@ class DistributedEngine final : public ForwardingEngine<parallel::DistributedSim
   }
 
   OutputPart output_part() override { return output_.part(sim_); }
+  std::string state_checksum() override { return sim_.state_checksum(); }
 
   std::optional<std::string> find_instability(const EnergyAudit& audit, double initial_energy_J,
                                               double max_energy_drift,

@@ -50,6 +50,9 @@ class RunEngine {
   // the next call of step() or whole().
   virtual WholeSystem whole() = 0;
 
+  // Collective. state_checksum of the whole system on the writing process (empty elsewhere).
+  virtual std::string state_checksum() = 0;
+
   // Collective. What this process writes of the particle files; valid until the next
   // call of step(), whole() or output_part().
   virtual OutputPart output_part() = 0;

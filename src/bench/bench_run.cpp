@@ -134,8 +134,7 @@ BenchResult run_bench_distributed(const BenchOptions& o, const parallel::Communi
     o.write_distributed_output(sim);
     r.output_s = comm.max(seconds_since(output_start));
   }
-  const parallel::AssembledSystem whole = sim.gather();
-  if (comm.rank() == 0) r.state_checksum = state_checksum(whole.state);
+  r.state_checksum = sim.state_checksum();
   return r;
 }
 

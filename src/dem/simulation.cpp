@@ -1,4 +1,5 @@
 #include "dem/simulation.hpp"
+#include "dem/state_hash.hpp"
 
 #include "dem/deterministic_sum.hpp"
 #include "dem/verlet_drift.hpp"
@@ -241,25 +242,12 @@ std::string state_checksum(const ParticleState& s) {
     std::sort(order.begin(), order.end(),
               [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
   }
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  auto mix = [&h](double v) {
-    unsigned char bytes[sizeof(double)];
-    std::memcpy(bytes, &v, sizeof v);
-    for (unsigned char c : bytes) {
-      h ^= c;
-      h *= 0x100000001b3ull;
-    }
-  };
+  StateHash hash;
   for (std::size_t k = 0; k < s.size(); ++k) {
     const std::size_t i = order.empty() ? k : order[k];
-    mix(s.x_m[i]);
-    mix(s.y_m[i]);
-    mix(s.z_m[i]);
-    mix(s.vx_m_per_s[i]);
-    mix(s.vy_m_per_s[i]);
-    mix(s.vz_m_per_s[i]);
+    hash.add(s.x_m[i], s.y_m[i], s.z_m[i], s.vx_m_per_s[i], s.vy_m_per_s[i], s.vz_m_per_s[i]);
   }
-  return fmt::format("{:016x}", h);
+  return hash.hex();
 }
 
 }  // namespace hvisim

@@ -4,6 +4,7 @@
 
 #include "core/fault_injection.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "dem/state_hash.hpp"
 #include "dem/verlet_drift.hpp"
 
 #include <fmt/format.h>
@@ -449,6 +450,40 @@ AssembledSystem DistributedSimulation::gather() const {
   }
   if (comm_.rank() != 0) return {};
   return assemble(std::move(records), table_.any_ductile());
+}
+
+std::string DistributedSimulation::state_checksum() const {
+  struct Motion {
+    std::uint64_t id;
+    double x[3], v[3];
+  };
+  // Ids below 2^53 are exact doubles; blocks wide enough for at most 4096 rounds.
+  std::uint64_t largest_id = 0;
+  for (std::size_t i = 0; i < local_.size(); ++i)
+    if (!ghost_[i]) largest_id = std::max(largest_id, local_.id[i]);
+  const auto id_count = static_cast<std::uint64_t>(comm_.max(static_cast<double>(largest_id))) + 1;
+  const std::uint64_t width = std::max<std::uint64_t>(std::uint64_t{1} << 18, (id_count + 4095) / 4096);
+  StateHash hash;
+  std::size_t next = 0;  // local_ is in id order: each block continues where the last one ended
+  std::vector<Motion> block;
+  for (std::uint64_t first = 0; first < id_count; first += width) {
+    block.clear();
+    for (; next < local_.size() && local_.id[next] < first + width; ++next)
+      if (!ghost_[next])
+        block.push_back({local_.id[next],
+                         {local_.x_m[next], local_.y_m[next], local_.z_m[next]},
+                         {local_.vx_m_per_s[next], local_.vy_m_per_s[next], local_.vz_m_per_s[next]}});
+    const RankBuffers parts = comm_.gather(to_bytes(block), 0);
+    if (comm_.rank() != 0) continue;
+    std::vector<Motion> all;
+    for (const auto& bytes : parts) {
+      const std::vector<Motion> part = from_bytes<Motion>(bytes);
+      all.insert(all.end(), part.begin(), part.end());
+    }
+    std::sort(all.begin(), all.end(), [](const Motion& a, const Motion& b) { return a.id < b.id; });
+    for (const Motion& m : all) hash.add(m.x[0], m.x[1], m.x[2], m.v[0], m.v[1], m.v[2]);
+  }
+  return comm_.rank() == 0 ? hash.hex() : std::string();
 }
 
 AssembledSystem DistributedSimulation::owned_part() const {

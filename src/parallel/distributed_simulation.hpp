@@ -47,6 +47,7 @@
 #include "parallel/particle_record.hpp"
 
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -88,6 +89,11 @@ class DistributedSimulation {
 
   // Collective. The whole system on rank 0, in id order (empty on the other ranks).
   AssembledSystem gather() const;
+
+  // Collective. state_checksum (simulation.hpp) of the whole system, on rank 0 (empty
+  // elsewhere). The owned particles stream to rank 0 in id order, a block of ids at a
+  // time: rank 0 holds one block (at most 2^18 particles), never the whole system.
+  std::string state_checksum() const;
 
   // This rank's owned particles in id order, the bond partners as ids (assemble_part):
   // its share of a shared output file. Needs ids_are_rows().

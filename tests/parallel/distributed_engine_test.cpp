@@ -199,6 +199,7 @@ TEST(DistributedEngine, OneRankGivesTheSingleProcessBitsForBrittleAndDuctileBond
     EXPECT_GT(r.redistributions, 0u);
     EXPECT_EQ(r.ghosts, 0u);
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+    EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
     EXPECT_EQ(r.distributed_broken, r.serial_broken);
     EXPECT_EQ(r.distributed_audit.total_J, r.serial_audit.total_J);
     EXPECT_EQ(r.distributed_audit.bonds_intact, r.serial_audit.bonds_intact);

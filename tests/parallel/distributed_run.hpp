@@ -17,6 +17,7 @@ namespace hvisim::testing {
 
 struct ComparedRuns {
   std::string serial_checksum, distributed_checksum;  // the distributed one on rank 0 only
+  std::string streamed_checksum;                      // DistributedSimulation::state_checksum, rank 0
   std::uint64_t serial_broken = 0, distributed_broken = 0;
   EnergyAudit serial_audit, distributed_audit;
   std::size_t redistributions = 0;
@@ -74,6 +75,7 @@ inline ComparedRuns run_both(
   out.imbalance = distributed.imbalance();
   const parallel::AssembledSystem whole = distributed.gather();
   if (comm.rank() == 0) out.distributed_checksum = state_checksum(whole.state);
+  out.streamed_checksum = distributed.state_checksum();
   return out;
 }
 

@@ -24,6 +24,7 @@ void expect_same_as_one_process(BondModel bond) {
   EXPECT_LT(r.imbalance, 1.3);
   if (world.rank() == 0) {
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+    EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
   }
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
   EXPECT_EQ(r.distributed_audit.bonds_intact, r.serial_audit.bonds_intact);
@@ -44,6 +45,7 @@ TEST(Mpi, WhippleWithASleepingRearWallIsBitwiseTheSingleProcessRun) {
   EXPECT_EQ(r.distributed_woke_at, r.serial_woke_at);
   if (world.rank() == 0) {
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+    EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
   }
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
 }
@@ -61,6 +63,7 @@ TEST(Mpi, RebalancingAtEveryRedistributionChangesNoBit) {
   EXPECT_LT(r.imbalance, 1.3);
   if (world.rank() == 0) {
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
+    EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
   }
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
 }
