@@ -9,7 +9,6 @@
 #include "app/instability_guard.hpp"
 #include "app/output_part.hpp"
 #include "dem/simulation.hpp"
-#include "io/shared_file.hpp"
 #include "parallel/communicator.hpp"
 
 #include <cstdint>

@@ -11,8 +11,8 @@
 // cand = min{v > low}, and the counts at cand and at mid = (low + high) / 2. If
 // #(v <= cand) > target, p = cand; otherwise low moves up to cand or mid, and high
 // down to mid where that count passes the target. Each round halves (low, high] or
-// ends the search, so on a lattice it takes about log2(extent / plane spacing) rounds:
-// two reductions each, of one value per cut.
+// ends the search: on a lattice we expect about log2(extent / plane spacing) rounds
+// (an estimate, not measured), two reductions each, of one value per cut.
 #pragma once
 
 #include "parallel/communicator.hpp"
