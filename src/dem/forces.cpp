@@ -722,10 +722,13 @@ void contact_forces_general(const double* x, const double* y, const double* z, c
 template <bool kMeasure>
 ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList& contacts,
                           const InteractionTable& table, double half_dt_s, PotentialEnergies* energies,
-                          const std::uint8_t* asleep, SlotPath path, MeanStretch mean_stretch) {
+                          const std::uint8_t* asleep, SlotPath path, MeanStretch mean_stretch,
+                          ThreadBalance* balance) {
   const std::size_t n = s.size();
   // The same ranges of chunks per thread as the drift and the list build (thread_ranges.hpp).
-  const ThreadRanges ranges(n, asleep);
+  const ThreadRanges own_ranges = balance ? ThreadRanges(0, nullptr) : ThreadRanges(n, asleep);
+  const ThreadRanges& ranges = balance ? balance->ranges() : own_ranges;
+  double* chunk_seconds = balance ? balance->chunk_seconds() : nullptr;
   const std::size_t chunks = ranges.chunks();
   const double r0 = table.r0_m, r0_sq = r0 * r0, sigma_sq = table.sigma_m * table.sigma_m;
   if constexpr (kMeasure) {
@@ -907,6 +910,7 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
       slot_s += seconds_between(t0, t1);
       contact_s += seconds_between(t1, t2);
       finish_s += seconds_between(t2, t3);
+      if (chunk_seconds) chunk_seconds[chunk] += seconds_between(t0, t3);
       if constexpr (kMeasure) {
         energies->pair_J[chunk] = pair_J;
         energies->bond_J[chunk] = bond_J;
@@ -933,10 +937,12 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
 
 ForcePassStats compute_forces(ParticleState& s, BondSlots& bonds, const NeighborList& contacts,
                               const InteractionTable& table, double half_dt_s, PotentialEnergies* energies,
-                              const std::uint8_t* asleep, SlotPath path, MeanStretch mean_stretch) {
-  return energies
-             ? force_pass<true>(s, bonds, contacts, table, half_dt_s, energies, asleep, path, mean_stretch)
-             : force_pass<false>(s, bonds, contacts, table, half_dt_s, nullptr, asleep, path, mean_stretch);
+                              const std::uint8_t* asleep, SlotPath path, MeanStretch mean_stretch,
+                              ThreadBalance* balance) {
+  return energies ? force_pass<true>(s, bonds, contacts, table, half_dt_s, energies, asleep, path,
+                                     mean_stretch, balance)
+                  : force_pass<false>(s, bonds, contacts, table, half_dt_s, nullptr, asleep, path,
+                                      mean_stretch, balance);
 }
 
 void mean_bond_stretch(const ParticleState& s, BondSlots& bonds, double r0_m) {

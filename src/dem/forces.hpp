@@ -102,11 +102,15 @@ void mean_bond_stretch(const ParticleState& state, BondSlots& bonds, double r0_m
 // `contacts` must leave out bond-slot partners (NeighborListBuilder::build with
 // the slots). If `energies` is not null, the chunk energies are written there.
 // Particles flagged in `asleep` (simulation.hpp: sleeping bodies) are skipped: zero
-// force, no kick, their bonds untouched.
+// force, no kick, their bonds untouched. With a `balance`, the threads take its ranges
+// and the pass adds each chunk's time to it (thread_ranges.hpp: ThreadBalance; its
+// ranges must be for these particles and skip the same ones); without, ranges of equal
+// awake particles.
 ForcePassStats compute_forces(ParticleState& state, BondSlots& bonds, const NeighborList& contacts,
                               const InteractionTable& table, double half_dt_s, PotentialEnergies* energies,
                               const std::uint8_t* asleep = nullptr, SlotPath path = SlotPath::fastest,
-                              MeanStretch mean_stretch = MeanStretch::computed);
+                              MeanStretch mean_stretch = MeanStretch::computed,
+                              ThreadBalance* balance = nullptr);
 
 // The unoptimised reference: repulsion over a full neighbour list that includes
 // bonded pairs (built without slots), then tension over the intact bonds (on

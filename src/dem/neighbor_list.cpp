@@ -81,7 +81,8 @@ void NeighborListBuilder::prepare_grid(const ParticleState& s, double radius_m) 
 }
 
 void NeighborListBuilder::build(const ParticleState& s, double radius_m, NeighborList& list,
-                                const BondSlots* slot_partners, const std::uint8_t* skip) {
+                                const BondSlots* slot_partners, const std::uint8_t* skip,
+                                const ThreadRanges* given_ranges) {
   const std::size_t n = s.size();
   prepare_grid(s, radius_m);
   list.radius_m = radius_m;
@@ -90,7 +91,8 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
   // One pass: each chunk of particles collects its lists into its own buffer,
   // then the buffers are concatenated in chunk order.
   // The same ranges of chunks per thread as the drift and the force pass (thread_ranges.hpp).
-  const ThreadRanges ranges(n, skip);
+  const ThreadRanges own_ranges = given_ranges ? ThreadRanges(0, nullptr) : ThreadRanges(n, skip);
+  const ThreadRanges& ranges = given_ranges ? *given_ranges : own_ranges;
   const std::size_t chunks = ranges.chunks();
   if (chunk_lists_.size() < chunks) chunk_lists_.resize(chunks);
   list.offset.resize(n + 1);

@@ -22,6 +22,8 @@
 
 namespace hvisim {
 
+class ThreadRanges;  // thread_ranges.hpp
+
 struct NeighborList {
   std::vector<std::uint32_t> offset;  // size N + 1; neighbours of i: index[offset[i] .. offset[i+1])
   std::vector<std::uint32_t> index;
@@ -37,8 +39,11 @@ class NeighborListBuilder {
   // Rebuilds `list` for the current positions with the given radius, leaving out
   // each particle's bond-slot partners when `slot_partners` is given. Particles
   // flagged in `skip` get an empty list (sleeping bodies: nothing is within reach).
+  // The threads take `ranges` when given (for these particles, skipping the same ones),
+  // otherwise ranges of equal awake particles; the list is the same either way.
   void build(const ParticleState& state, double radius_m, NeighborList& list,
-             const BondSlots* slot_partners = nullptr, const std::uint8_t* skip = nullptr);
+             const BondSlots* slot_partners = nullptr, const std::uint8_t* skip = nullptr,
+             const ThreadRanges* ranges = nullptr);
 
   // Sorts the particles into the hashed grid for `radius_m` without building a list;
   // then for_each_within() visits the pairs. Used to find the initial bonds.

@@ -57,17 +57,19 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 void Simulation::rebuild_neighbors() {
   const Clock::time_point t = Clock::now();
-  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_,
-                 asleep_.empty() ? nullptr : asleep_.data());
+  const std::uint8_t* asleep = asleep_.empty() ? nullptr : asleep_.data();
+  // New thread ranges from the force passes since the last build (thread_ranges.hpp).
+  balance_.rebalance(state_.size(), asleep);
+  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_, asleep, &balance_.ranges());
   rebuild_trigger_.built();
   phase_times_.neighbor_build_s += seconds_since(t);
 }
 
 void Simulation::run_force_pass(double half_dt_s, bool measure) {
   const Clock::time_point t = Clock::now();
-  const ForcePassStats stats =
-      compute_forces(state_, bonds_, neighbors_, table_, half_dt_s, measure ? &energies_ : nullptr,
-                     asleep_.empty() ? nullptr : asleep_.data());
+  const ForcePassStats stats = compute_forces(
+      state_, bonds_, neighbors_, table_, half_dt_s, measure ? &energies_ : nullptr,
+      asleep_.empty() ? nullptr : asleep_.data(), SlotPath::fastest, MeanStretch::computed, &balance_);
   const double wall_s = seconds_since(t);
   broken_slots_ += stats.cleared_slots;
   // Share the pass's wall time out in proportion to the threads' time in each part.
@@ -83,7 +85,7 @@ void Simulation::step(bool measure) {
   // Opening half kick and drift; its speeds advance the bound on how far any two
   // particles moved towards each other since the last build (verlet_drift.hpp).
   rebuild_trigger_.add(open_kick_and_drift(state_, inverse_mass_, asleep_.empty() ? nullptr : asleep_.data(),
-                                           dt_s_, rebuild_trigger_.reference_m_per_s()),
+                                           dt_s_, rebuild_trigger_.reference_m_per_s(), &balance_.ranges()),
                        dt_s_);
   const bool woke = !sleeping_bodies_.empty() && wake_reached_bodies();
   const bool moved = rebuild_trigger_.due(skin_m_) || woke;
@@ -166,6 +168,7 @@ bool Simulation::wake_reached_bodies() {
     sleeping_boxes_.erase(sleeping_boxes_.begin() + static_cast<std::ptrdiff_t>(k));
     woke = true;
   }
+  if (woke) balance_.forget();  // the woken particles' chunks were timed asleep
   if (sleeping_bodies_.empty()) asleep_.clear();
   return woke;
 }
@@ -196,7 +199,7 @@ std::size_t Simulation::memory_bytes() const {
            (bonds_.plastic_m.capacity() + bonds_.plastic_heat_J.capacity() + bonds_.mean_stretch.capacity() +
             bonds_.cavitation_damage_s.capacity()) *
                sizeof(double);
-  bytes += neighbors_.bytes() + builder_.bytes() + asleep_.capacity();
+  bytes += neighbors_.bytes() + builder_.bytes() + balance_.bytes() + asleep_.capacity();
   bytes +=
       (energies_.pair_J.capacity() + energies_.bond_J.capacity() + energies_.min_pair_distance_m.capacity()) *
           sizeof(double) +

@@ -8,7 +8,8 @@
 namespace hvisim {
 
 DriftSpeeds open_kick_and_drift(ParticleState& s, const std::vector<double>& inverse_mass_per_kg,
-                                const std::uint8_t* skip, double dt_s, Vec3 reference_m_per_s) {
+                                const std::uint8_t* skip, double dt_s, Vec3 reference_m_per_s,
+                                const ThreadRanges* given_ranges) {
   const std::size_t n = s.size();
   const double half_dt = 0.5 * dt_s;
   const double wx = reference_m_per_s.x, wy = reference_m_per_s.y, wz = reference_m_per_s.z;
@@ -18,7 +19,8 @@ DriftSpeeds open_kick_and_drift(ParticleState& s, const std::vector<double>& inv
   double hi[3] = {-kInfinity, -kInfinity, -kInfinity};
   // Min and max are exact: the result is the same for any thread count.
   // The same ranges of chunks per thread as the force pass and the list build (thread_ranges.hpp).
-  const ThreadRanges ranges(n, skip);
+  const ThreadRanges own_ranges = given_ranges ? ThreadRanges(0, nullptr) : ThreadRanges(n, skip);
+  const ThreadRanges& ranges = given_ranges ? *given_ranges : own_ranges;
   // The arrays as local pointers: stores through them cannot then move the vectors'
   // own pointers, which the compiler would otherwise reload for every particle.
   double* __restrict x = s.x_m.data(), * __restrict y = s.y_m.data(), * __restrict z = s.z_m.data();

@@ -11,6 +11,8 @@
 
 namespace hvisim {
 
+class ThreadRanges;  // thread_ranges.hpp
+
 // What the neighbour-list trigger needs from the velocities after the kick:
 //  - max_relative_v2, the largest |v_i - w|^2 for the reference velocity w passed in,
 //    in (m/s)^2;
@@ -27,7 +29,8 @@ struct DriftSpeeds {
 
 // Kicks and drifts every particle that is neither fixed nor flagged in `skip`
 // (may be null: sleeping bodies, ghost copies of another rank's particles).
-// inverse_mass_per_kg is indexed by material.
+// inverse_mass_per_kg is indexed by material. The threads take `ranges` when given
+// (for these particles, skipping the same ones), otherwise ranges of equal awake particles.
 //
 // The reference velocity serves the list's skin test. A pair left out of the list was
 // farther apart than cutoff + skin at the build; since then each particle moved by
@@ -38,7 +41,8 @@ struct DriftSpeeds {
 // With w at the centre of the velocity box, a projectile flying into a plate at rest
 // moves twice as far between builds as with w = 0 (the bound then is |v|/2, not |v|).
 DriftSpeeds open_kick_and_drift(ParticleState& state, const std::vector<double>& inverse_mass_per_kg,
-                                const std::uint8_t* skip, double dt_s, Vec3 reference_m_per_s);
+                                const std::uint8_t* skip, double dt_s, Vec3 reference_m_per_s,
+                                const ThreadRanges* ranges = nullptr);
 
 // The neighbour-list rebuild trigger of both engines: the bound above, sum dt max |v - w|
 // since the last build, and the reference velocity w of the next drift (the centre of

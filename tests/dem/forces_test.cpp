@@ -662,5 +662,37 @@ TEST(Forces, ForcesAndEnergiesAreBitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(e1.closest_particle, e2.closest_particle);
 }
 
+// The threads' ranges only move work between threads: a pass with ranges split by
+// skewed chunk times (ThreadBalance) gives the bits of a pass without them.
+TEST(Forces, BalancedRangesGiveTheSameBits) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  Block plain = perturbed_block();
+  Block balanced = plain;
+  const NeighborList contacts = contacts_of(plain);
+  ThreadBalance balance;
+  balance.rebalance(balanced.state.size(), nullptr);
+  const std::size_t chunks = balance.ranges().chunks();
+  ASSERT_GE(chunks, 4u);
+  balance.chunk_seconds()[chunks - 1] = 100.0;  // the last chunk "costs" more than all others
+  for (std::size_t c = 0; c + 1 < chunks; ++c) balance.chunk_seconds()[c] = 1.0;
+  balance.rebalance(balanced.state.size(), nullptr);
+  EXPECT_EQ(balance.ranges().first_chunk(1), chunks - 1);
+  PotentialEnergies e1, e2;
+  compute_forces(plain.state, plain.bonds, contacts, plain.table, 1e-9, &e1);
+  compute_forces(balanced.state, balanced.bonds, contacts, balanced.table, 1e-9, &e2, nullptr,
+                 SlotPath::fastest, MeanStretch::computed, &balance);
+  omp_set_num_threads(saved);
+  const std::size_t bytes = plain.state.size() * sizeof(double);
+  EXPECT_EQ(0, std::memcmp(plain.state.fx_N.data(), balanced.state.fx_N.data(), bytes));
+  EXPECT_EQ(0, std::memcmp(plain.state.fy_N.data(), balanced.state.fy_N.data(), bytes));
+  EXPECT_EQ(0, std::memcmp(plain.state.fz_N.data(), balanced.state.fz_N.data(), bytes));
+  EXPECT_EQ(plain.state.vx_m_per_s, balanced.state.vx_m_per_s);
+  EXPECT_EQ(e1.pair_J, e2.pair_J);
+  EXPECT_EQ(e1.bond_J, e2.bond_J);
+  // The pass added a time to every chunk.
+  for (std::size_t c = 0; c < chunks; ++c) EXPECT_GT(balance.chunk_seconds()[c], 0.0) << c;
+}
+
 }  // namespace
 }  // namespace hvisim
