@@ -138,6 +138,10 @@ inline void add_lanes(const stdx::fixed_size_simd<double, 4>& fx, const stdx::fi
 // Lane l of group g is slot 4g + l. Which of the group's slots are empty, and which
 // hold an intact bond, as integer compares on the 4 lanes (not lane by lane).
 using SlotLanes = stdx::fixed_size_simd<std::uint32_t, 4>;
+constexpr unsigned kFirstEightSlots = 0xffu;
+inline bool last_four_slots_empty(const std::uint32_t* partner) {
+  return stdx::all_of(SlotLanes(partner + 8, stdx::element_aligned) == kNoBond);
+}
 using DoubleLanesMask = stdx::fixed_size_simd_mask<double, 4>;
 inline DoubleLanesMask empty_slots(const std::uint32_t* group_partners) {
   return DoubleLanesMask(SlotLanes(group_partners, stdx::element_aligned) == kNoBond);
@@ -196,18 +200,27 @@ struct LaneSums {
 //                           its plastic update, so that the finish phase sees it).
 //   otherwise (broken, or an empty slot): nothing
 // The same terms as slot_forces_general, which tests hold it against.
-// kFull: every slot holds an intact bond (most of a solid), so no lane needs the
-// tests for an empty slot or a broken bond; the sums are the same, bit for bit.
-template <bool kMeasure, bool kMie, bool kDuctile, bool kFull = false>
+// kFull: every slot of the first kGroups groups holds an intact bond, and the slots
+// after them are empty: all 12 slots in most of a solid, the first 8 on a (001) face
+// of an FCC lattice. No lane then needs the tests for an empty slot or a broken bond,
+// and the empty groups are skipped: a lane of an empty slot adds nothing, so the sums
+// are the same, bit for bit.
+template <bool kMeasure, bool kMie, bool kDuctile, bool kFull = false, int kGroups = kMaxBondsPerParticle / 4>
 inline SlotSums slot_forces(const double* x, const double* y, const double* z, std::size_t i,
                             const std::uint32_t* partner, unsigned intact, double* plastic,
                             const SlotVelocities& v, const SlotConstants& c) {
+  static_assert(kFull || kGroups == kMaxBondsPerParticle / 4, "only the kFull variant skips groups");
+  if constexpr (!kFull && !kDuctile) {
+    // A (001) face: the first 8 bonds intact, the last 4 slots empty (16 % of the
+    // particles of the lammps bench scene's plate, 13 layers thick).
+    if (intact == kFirstEightSlots && last_four_slots_empty(partner))
+      return slot_forces<kMeasure, kMie, false, true, 2>(x, y, z, i, partner, intact, plastic, v, c);
+  }
   // Three groups of four slots in 4-lane vectors (std::experimental::simd): lane l of
   // group g is slot 4g + l. Each lane adds its groups in order and the lanes are
   // added as (0 + 1) + (2 + 3): a fixed order, so the sums are deterministic. The
   // sums are locals, not a LaneSums: that cost this loop 2-3 % (measured, thin plate).
   using V = stdx::fixed_size_simd<double, 4>;
-  constexpr int kGroups = kMaxBondsPerParticle / 4;
   const double xi = x[i], yi = y[i], zi = z[i];
   V fx = 0.0, fy = 0.0, fz = 0.0, pair_J = 0.0, bond_J = 0.0, min_r2 = kInfinity, heat_J = 0.0;
   unsigned breaking = 0;
@@ -792,7 +805,10 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
         if (has_slot_partners(partner)) {
           const unsigned intact = bonds.intact_mask[i];
           double* plastic = bonds.plastic() ? bonds.plastic_m.data() + i * kMaxBondsPerParticle : nullptr;
-          // Brittle bonds: the variant without empty or broken slots when all 12 bonds hold.
+          // Brittle bonds: the variant without empty or broken slots when all 12 bonds
+          // hold. The one for a (001) face (8 bonds) is chosen inside the other variant:
+          // a third branch here made GCC stop inlining the 12-slot loop into this pass,
+          // which cost that loop more than the face variant saves (measured).
           const auto brittle = [&]<bool kMie>() {
             return intact == kAllSlotsIntact ? slot_forces<kMeasure, kMie, false, true>(
                                                    x, y, z, i, partner, intact, plastic, velocities, slots)

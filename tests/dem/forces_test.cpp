@@ -662,6 +662,47 @@ TEST(Forces, ForcesAndEnergiesAreBitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(e1.closest_particle, e2.closest_particle);
 }
 
+// Particles of a (001) face hold 8 intact bonds in their first slots and nothing in
+// the last 4; the pass evaluates only their first 8 slots. Its sums must be the bits
+// of the loop over all 12 slots: the same block with a broken bond to a far particle
+// in slot 11 of every such particle (a broken pair beyond r0 adds nothing) takes that
+// loop, and must give the same forces and energies, bit for bit.
+TEST(Forces, FaceParticlesWithEmptyLastSlotsGetTheBitsOfTheTwelveSlotLoop) {
+  for (const bool mie : {false, true}) {
+    Block faces = mie ? generalised_block(false) : perturbed_block();
+    Block padded = faces;
+    const ParticleState& s = faces.state;
+    std::size_t face_particles = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::uint32_t* p = faces.bonds.of(i);
+      if (faces.bonds.intact_mask[i] != 0xff || p[8] != kNoBond || p[9] != kNoBond || p[10] != kNoBond ||
+          p[11] != kNoBond)
+        continue;
+      ++face_particles;
+      std::size_t far = 0;
+      while (distance_sq(s, i, far) < 9 * kR0 * kR0) ++far;
+      padded.bonds.of(i)[11] = static_cast<std::uint32_t>(far);  // broken: its intact bit stays 0
+    }
+    EXPECT_GT(face_particles, 40u) << (mie ? "Mie" : "LJ");
+    const NeighborList contacts = contacts_of(faces);
+    for (const bool measure : {false, true}) {
+      Block a = faces, b = padded;
+      PotentialEnergies ea, eb;
+      compute_forces(a.state, a.bonds, contacts, a.table, 1e-9, measure ? &ea : nullptr);
+      compute_forces(b.state, b.bonds, contacts, b.table, 1e-9, measure ? &eb : nullptr);
+      const std::size_t bytes = s.size() * sizeof(double);
+      EXPECT_EQ(0, std::memcmp(a.state.fx_N.data(), b.state.fx_N.data(), bytes)) << mie << measure;
+      EXPECT_EQ(0, std::memcmp(a.state.fy_N.data(), b.state.fy_N.data(), bytes)) << mie << measure;
+      EXPECT_EQ(0, std::memcmp(a.state.fz_N.data(), b.state.fz_N.data(), bytes)) << mie << measure;
+      EXPECT_EQ(a.bonds.intact_mask, b.bonds.intact_mask);
+      if (!measure) continue;
+      EXPECT_EQ(ea.pair_J, eb.pair_J);
+      EXPECT_EQ(ea.bond_J, eb.bond_J);
+      EXPECT_EQ(ea.min_pair_distance_m, eb.min_pair_distance_m);
+    }
+  }
+}
+
 // The threads' ranges only move work between threads: a pass with ranges split by
 // skewed chunk times (ThreadBalance) gives the bits of a pass without them.
 TEST(Forces, BalancedRangesGiveTheSameBits) {
