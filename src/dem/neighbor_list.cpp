@@ -82,9 +82,21 @@ void NeighborListBuilder::prepare_grid(const ParticleState& s, double radius_m) 
 
 void NeighborListBuilder::build(const ParticleState& s, double radius_m, NeighborList& list,
                                 const BondSlots* slot_partners, const std::uint8_t* skip,
-                                const ThreadRanges* given_ranges) {
+                                const ThreadRanges* given_ranges, Scratch sorted) {
   const std::size_t n = s.size();
   prepare_grid(s, radius_m);
+  if (!sorted.x) {
+    for (auto* v : {&own_scratch_x_, &own_scratch_y_, &own_scratch_z_}) v->resize(n);
+    sorted = {own_scratch_x_.data(), own_scratch_y_.data(), own_scratch_z_.data()};
+  }
+  // The positions in bucket order, so that a gather reads each row's buckets as one run.
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = sorted_[k];
+    sorted.x[k] = s.x_m[j];
+    sorted.y[k] = s.y_m[j];
+    sorted.z[k] = s.z_m[j];
+  }
   list.radius_m = radius_m;
   ++list.builds;
 
@@ -112,7 +124,7 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
             list.offset[i + 1] = 0;
             continue;
           }
-          if (!near.valid || near.cell != cell_key_[i]) gather_candidates(s, i, near);
+          if (!near.valid || near.cell != cell_key_[i]) gather_candidates(s, i, sorted, near);
           append_within(s, i, near, slot_partners, out);
           std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
           list.offset[i + 1] = static_cast<std::uint32_t>(out.size() - first);
@@ -132,33 +144,72 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
               list.index.begin() + list.offset[ranges.chunk_begin(chunk)]);
 }
 
-void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i, Candidates& near) const {
-  const std::int64_t cx = cell_x(i), cy = cell_y(i), cz = cell_z(i);
+void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i, const Scratch& sorted,
+                                            Candidates& near) const {
+  // The cell from the position, as prepare_grid found it (pack() wraps it into the key).
+  const std::int64_t cx = cell_of(s.x_m[i]), cy = cell_of(s.y_m[i]), cz = cell_of(s.z_m[i]);
   near.cell = cell_key_[i];
   near.valid = true;
   std::size_t c = 0;
   // Appends the particles of buckets [b, e) that lie in row `row` at cx - 1 .. cx + 1
   // (`first` is the key of cx - 1; cells wrap at 2^21 as keys do). Inlined: GCC 12 kept it
   // a call, 9 to 27 per cell, which cost the build 6 % (BM_NeighborBuild).
-  const auto append = [&](std::uint32_t b, std::uint32_t e, std::uint64_t first)
-      __attribute__((always_inline)) {
-    const std::uint64_t row = first >> kCellBits;
+  // Candidates are written whole vectors at a time: room for one more beyond the count.
+  constexpr std::size_t kSlack = 8;
+  const std::uint32_t* order = sorted_.data();
+  const double *sx = sorted.x, *sy = sorted.y, *sz = sorted.z;
+  const auto append = [&](std::uint32_t b, std::uint32_t e, std::uint64_t first, std::int64_t dy,
+                          std::int64_t dz) __attribute__((always_inline)) {
     const std::uint32_t begin = bucket_start_[b], end = bucket_start_[e];
-    if (near.index.size() < c + (end - begin)) near.resize(2 * (c + (end - begin)));
+    if (near.index.size() < c + (end - begin) + kSlack) near.resize(2 * (c + (end - begin) + kSlack));
     // The count in a local, not through the captured reference, so that it stays in a register.
     std::size_t n = c;
     std::uint32_t* index = near.index.data();
     double *x = near.x.data(), *y = near.y.data(), *z = near.z.data();
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // Eight at a time: the lanes whose cell (from the position, as cell_of computes it)
+    // is one of the three asked for, compressed to the front and stored. Hash collisions
+    // put other cells in these buckets; far cells that share a key (cells wrap at 2^21)
+    // are left out here too, and they are out of reach anyway, so the list is the same.
+    (void)first;
+    const __m512d inv = _mm512_set1_pd(inv_cell_);
+    const __m512d row_y = _mm512_set1_pd(static_cast<double>(cy + dy)),
+                  row_z = _mm512_set1_pd(static_cast<double>(cz + dz));
+    const __m512d lowest_x = _mm512_set1_pd(static_cast<double>(cx - 1)),
+                  highest_x = _mm512_set1_pd(static_cast<double>(cx + 1));
+    constexpr int kFloor = _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC;
+    for (std::uint32_t k = begin; k < end; k += 8) {
+      const __mmask8 live = end - k >= 8 ? __mmask8{0xff} : static_cast<__mmask8>((1u << (end - k)) - 1);
+      const __m512d px = _mm512_maskz_loadu_pd(live, sx + k), py = _mm512_maskz_loadu_pd(live, sy + k),
+                    pz = _mm512_maskz_loadu_pd(live, sz + k);
+      const __m512d cell_x = _mm512_maskz_roundscale_pd(live, _mm512_mul_pd(px, inv), kFloor);
+      const __m512d cell_y = _mm512_maskz_roundscale_pd(live, _mm512_mul_pd(py, inv), kFloor);
+      const __m512d cell_z = _mm512_maskz_roundscale_pd(live, _mm512_mul_pd(pz, inv), kFloor);
+      // Four independent compares, then their and: a shorter chain than masked compares.
+      const __mmask8 keep = live & _mm512_cmp_pd_mask(cell_y, row_y, _CMP_EQ_OQ) &
+                            _mm512_cmp_pd_mask(cell_z, row_z, _CMP_EQ_OQ) &
+                            _mm512_cmp_pd_mask(cell_x, lowest_x, _CMP_GE_OQ) &
+                            _mm512_cmp_pd_mask(cell_x, highest_x, _CMP_LE_OQ);
+      _mm512_storeu_pd(x + n, _mm512_maskz_compress_pd(keep, px));
+      _mm512_storeu_pd(y + n, _mm512_maskz_compress_pd(keep, py));
+      _mm512_storeu_pd(z + n, _mm512_maskz_compress_pd(keep, pz));
+      const __m256i j = _mm256_maskz_loadu_epi32(live, order + k);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(index + n), _mm256_maskz_compress_epi32(keep, j));
+      n += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(keep)));
+    }
+#else
+    const std::uint64_t row = first >> kCellBits;
     for (std::uint32_t k = begin; k < end; ++k) {  // branch-free append
-      const std::uint32_t j = sorted_[k];
+      const std::uint32_t j = order[k];
       index[n] = j;
-      x[n] = s.x_m[j];
-      y[n] = s.y_m[j];
-      z[n] = s.z_m[j];
+      x[n] = sx[k];
+      y[n] = sy[k];
+      z[n] = sz[k];
       // Hash collisions put other cells in these buckets: keep only the three cells asked for.
       const std::uint64_t key = cell_key_[j];
       n += static_cast<std::size_t>(((key >> kCellBits) == row) & (((key - first) & kCellMask) <= 2));
     }
+#endif
     c = n;
   };
   for (std::int64_t dz = -1; dz <= 1; ++dz)
@@ -170,11 +221,11 @@ void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t 
       const std::uint32_t b1 = bucket(pack(cx, cy + dy, cz + dz)),
                           b2 = bucket(pack(cx + 1, cy + dy, cz + dz));
       if (b1 == b + 1 && b2 == b + 2) {
-        append(b, b + 3, first);
+        append(b, b + 3, first, dy, dz);
       } else {
-        append(b, b + 1, first);
-        append(b1, b1 + 1, first);
-        append(b2, b2 + 1, first);
+        append(b, b + 1, first, dy, dz);
+        append(b1, b1 + 1, first, dy, dz);
+        append(b2, b2 + 1, first, dy, dz);
       }
     }
   near.count = c;
@@ -235,7 +286,9 @@ void NeighborListBuilder::append_within(const ParticleState& s, std::size_t i, C
 std::size_t NeighborListBuilder::bytes() const {
   std::size_t lists = chunk_lists_.capacity() * sizeof(std::vector<std::uint32_t>);
   for (const auto& l : chunk_lists_) lists += l.capacity() * sizeof(std::uint32_t);
-  return lists + cell_key_.capacity() * sizeof(std::uint64_t) +
+  const std::size_t own_scratch =
+      (own_scratch_x_.capacity() + own_scratch_y_.capacity() + own_scratch_z_.capacity()) * sizeof(double);
+  return lists + own_scratch + cell_key_.capacity() * sizeof(std::uint64_t) +
          (bucket_start_.capacity() + sorted_.capacity()) * sizeof(std::uint32_t);
 }
 

@@ -34,8 +34,18 @@ struct NeighborList {
   std::size_t bytes() const { return (offset.capacity() + index.capacity()) * sizeof(std::uint32_t); }
 };
 
+// Three arrays of at least N doubles that a build may overwrite: its copy of the
+// positions in the grid's bucket order. The engine lends the force arrays, which no
+// build reads and the next force pass overwrites; without them the builder keeps
+// arrays of its own (24 bytes per particle).
+struct NeighborBuildScratch {
+  double *x = nullptr, *y = nullptr, *z = nullptr;
+};
+
 class NeighborListBuilder {
  public:
+  using Scratch = NeighborBuildScratch;
+
   // Rebuilds `list` for the current positions with the given radius, leaving out
   // each particle's bond-slot partners when `slot_partners` is given. Particles
   // flagged in `skip` get an empty list (sleeping bodies: nothing is within reach).
@@ -43,7 +53,7 @@ class NeighborListBuilder {
   // otherwise ranges of equal awake particles; the list is the same either way.
   void build(const ParticleState& state, double radius_m, NeighborList& list,
              const BondSlots* slot_partners = nullptr, const std::uint8_t* skip = nullptr,
-             const ThreadRanges* ranges = nullptr);
+             const ThreadRanges* ranges = nullptr, Scratch scratch = {});
 
   // Sorts the particles into the hashed grid for `radius_m` without building a list;
   // then for_each_within() visits the pairs. Used to find the initial bonds.
@@ -74,12 +84,6 @@ class NeighborListBuilder {
     return static_cast<std::uint32_t>(((row >> bucket_shift_) + (key & kCellMask)) & bucket_mask_);
   }
   std::int64_t cell_of(double x) const { return static_cast<std::int64_t>(std::floor(x * inv_cell_)); }
-  std::int64_t cell_x(std::size_t i) const { return unpack(cell_key_[i] & kCellMask); }
-  std::int64_t cell_y(std::size_t i) const { return unpack((cell_key_[i] >> kCellBits) & kCellMask); }
-  std::int64_t cell_z(std::size_t i) const { return unpack((cell_key_[i] >> (2 * kCellBits)) & kCellMask); }
-  static std::int64_t unpack(std::uint64_t c) {  // back to a signed cell index (two's complement, 21 bits)
-    return static_cast<std::int64_t>(c ^ (1ull << (kCellBits - 1))) - (1ll << (kCellBits - 1));
-  }
 
   // The particles of the 27 cells around one cell, with their positions copied
   // contiguously (one per thread; reused for the next particle of the same cell).
@@ -99,8 +103,10 @@ class NeighborListBuilder {
       z.resize(n);
     }
   };
-  // Fills `near` with the particles of the 27 cells around particle i's cell.
-  void gather_candidates(const ParticleState& s, std::size_t i, Candidates& near) const;
+  // Fills `near` with the particles of the 27 cells around particle i's cell, from the
+  // positions in bucket order (sorted.x[k] is the position of particle sorted_[k]).
+  void gather_candidates(const ParticleState& s, std::size_t i, const Scratch& sorted,
+                         Candidates& near) const;
   // Appends to `out` the candidates closer than the radius to i, except i and its slot partners.
   void append_within(const ParticleState& s, std::size_t i, Candidates& near, const BondSlots* slot_partners,
                      std::vector<std::uint32_t>& out) const;
@@ -112,6 +118,7 @@ class NeighborListBuilder {
   std::vector<std::uint32_t> bucket_start_;              // size buckets + 1
   std::vector<std::uint32_t> sorted_;                    // particles ordered by bucket, by index within one
   std::vector<std::vector<std::uint32_t>> chunk_lists_;  // per build chunk, reused between builds
+  std::vector<double> own_scratch_x_, own_scratch_y_, own_scratch_z_;  // when build() is lent none
 };
 
 template <class Visit>

@@ -60,7 +60,10 @@ void Simulation::rebuild_neighbors() {
   const std::uint8_t* asleep = asleep_.empty() ? nullptr : asleep_.data();
   // New thread ranges from the force passes since the last build (thread_ranges.hpp).
   balance_.rebalance(state_.size(), asleep);
-  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_, asleep, &balance_.ranges());
+  // The force arrays serve as the build's scratch: the drift has read them, and the
+  // force pass that follows every build overwrites them.
+  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_, asleep, &balance_.ranges(),
+                 {state_.fx_N.data(), state_.fy_N.data(), state_.fz_N.data()});
   rebuild_trigger_.built();
   phase_times_.neighbor_build_s += seconds_since(t);
 }

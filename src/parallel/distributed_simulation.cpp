@@ -229,7 +229,9 @@ void DistributedSimulation::lay_out(std::vector<ParticleRecord>& owned) {
     }
   }
   flag_skipped();
-  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data());
+  // The force arrays serve as the build's scratch, as in the one-process engine: the
+  // force pass that follows every build overwrites them.
+  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data(), nullptr, force_scratch());
   rebuild_trigger_.built();
 }
 
@@ -373,7 +375,7 @@ std::vector<int> DistributedSimulation::let_untouched_bodies_sleep() {
   if (sleeping_bodies_.empty()) return sleeping_bodies_;
   // Forces and energies as the stepping will see them: zero on the sleepers.
   flag_skipped();
-  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data());
+  builder_.build(local_, table_.list_cutoff_m, neighbors_, &bonds_, skip_.data(), nullptr, force_scratch());
   rebuild_trigger_.built();
   force_pass(0.0, true);
   return sleeping_bodies_;

@@ -163,6 +163,9 @@ class DistributedSimulation {
   BondStateKinds bond_state_kinds() const { return {table_.any_ductile(), table_.any_cavitation_damage()}; }
   bool wake_reached_bodies();  // collective; true if a body woke
   void flag_skipped();         // skip_ from ghost_ and the sleeping bodies
+  NeighborBuildScratch force_scratch() {
+    return {local_.fx_N.data(), local_.fy_N.data(), local_.fz_N.data()};
+  }
 
   Communicator comm_;
   InteractionTable table_;

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 #include <omp.h>
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <vector>
 
 namespace hvisim {
 namespace {
@@ -199,6 +202,26 @@ TEST(NeighborList, BuildIsIndependentOfTheThreadCount) {
   NeighborListBuilder().build(c.state, c.radius_m, two, &c.bonds);
   omp_set_num_threads(saved);
   expect_equal_lists(one, two);
+}
+
+// A build may be lent scratch arrays (the engine lends its force arrays): the list is
+// the same, and the scratch then holds the positions in some order (nothing else).
+TEST(NeighborList, LentScratchGivesTheSameListAndHoldsOnlyPositions) {
+  const BondedCloud c = perturbed_bonded_lattice();
+  const std::size_t n = c.state.size();
+  std::vector<double> x(n, std::nan("")), y(n, std::nan("")), z(n, std::nan(""));
+  NeighborList lent, own;
+  NeighborListBuilder lending, owning;
+  lending.build(c.state, c.radius_m, lent, &c.bonds, nullptr, nullptr, {x.data(), y.data(), z.data()});
+  owning.build(c.state, c.radius_m, own, &c.bonds);
+  expect_equal_lists(lent, own);
+  expect_equal_lists(lent, brute_force_neighbor_list(c.state, c.radius_m, &c.bonds));
+  EXPECT_TRUE(std::is_permutation(x.begin(), x.end(), c.state.x_m.begin(), c.state.x_m.end()));
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_FALSE(std::isnan(y[k]) || std::isnan(z[k])) << k;
+  }
+  // A builder that was lent scratch holds none of its own.
+  EXPECT_LT(lending.bytes() + 20 * n, owning.bytes());
 }
 
 }  // namespace
