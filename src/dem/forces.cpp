@@ -739,6 +739,7 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
                           ThreadBalance* balance) {
   const std::size_t n = s.size();
   // The same ranges of chunks per thread as the drift and the list build (thread_ranges.hpp).
+  check_ranges_fit(balance ? &balance->ranges() : nullptr, n, "force pass");
   const ThreadRanges own_ranges = balance ? ThreadRanges(0, nullptr) : ThreadRanges(n, asleep);
   const ThreadRanges& ranges = balance ? balance->ranges() : own_ranges;
   double* chunk_seconds = balance ? balance->chunk_seconds() : nullptr;

@@ -103,6 +103,7 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
   // One pass: each chunk of particles collects its lists into its own buffer,
   // then the buffers are concatenated in chunk order.
   // The same ranges of chunks per thread as the drift and the force pass (thread_ranges.hpp).
+  check_ranges_fit(given_ranges, n, "neighbour build");
   const ThreadRanges own_ranges = given_ranges ? ThreadRanges(0, nullptr) : ThreadRanges(n, skip);
   const ThreadRanges& ranges = given_ranges ? *given_ranges : own_ranges;
   const std::size_t chunks = ranges.chunks();

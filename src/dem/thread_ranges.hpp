@@ -23,6 +23,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace hvisim {
@@ -82,6 +84,7 @@ class ThreadRanges {
   static std::size_t chunks_for(std::size_t n) { return (n + kParticleChunk - 1) / kParticleChunk; }
 
   int threads() const { return threads_; }
+  std::size_t particles() const { return n_; }
   std::size_t chunks() const { return chunks_; }
   // Particles [begin, end) of chunk c.
   std::size_t chunk_begin(std::size_t c) const { return c * kParticleChunk; }
@@ -116,6 +119,15 @@ class ThreadRanges {
   int threads_ = 1;
   std::array<std::size_t, kMaxThreads + 1> first_{};
 };
+
+// Throws std::invalid_argument unless `ranges` (when given) are for n particles: a pass
+// given another state's ranges would leave particles out or run past its arrays.
+inline void check_ranges_fit(const ThreadRanges* ranges, std::size_t n, const char* pass) {
+  if (ranges && ranges->particles() != n)
+    throw std::invalid_argument(std::string(pass) + ": thread ranges for " +
+                                std::to_string(ranges->particles()) + " particles given for " +
+                                std::to_string(n));
+}
 
 // Ranges that follow the work [ours]. Particles cost the force pass unequally: a
 // particle with a broken or empty bond slot takes the slower slot loop, and one with

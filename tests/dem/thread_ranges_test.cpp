@@ -1,10 +1,14 @@
 // The threads' ranges of chunks: equal awake particles, equal measured cost, and the
 // balance that carries the force pass's chunk times from one build to the next.
 #include "dem/thread_ranges.hpp"
+#include "dem/forces.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/verlet_drift.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -102,6 +106,43 @@ TEST(ThreadBalance, FollowsTheChunkTimesAddedSinceTheLastRebalance) {
     EXPECT_EQ(b.ranges().first_chunk(1), 8u);
     EXPECT_GT(b.bytes(), 0u);
   });
+}
+
+// Ranges made for another particle count are refused by every pass that takes them.
+TEST(ThreadRanges, PassesRefuseRangesForAnotherParticleCount) {
+  ParticleState s;
+  s.resize(10);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.id[i] = i;
+    s.x_m[i] = 1e-4 * static_cast<double>(i);
+  }
+  const ThreadRanges other(3 * kParticleChunk, nullptr);
+  const std::vector<double> inverse_mass{1.0};
+  EXPECT_THROW(open_kick_and_drift(s, inverse_mass, nullptr, 1e-9, Vec3{}, &other), std::invalid_argument);
+  NeighborList list;
+  EXPECT_THROW(NeighborListBuilder().build(s, 1.3e-4, list, nullptr, nullptr, &other), std::invalid_argument);
+  ThreadBalance balance;
+  balance.rebalance(3 * kParticleChunk, nullptr);
+  InteractionTable table;
+  table.material_count = 1;
+  table.r0_m = 1e-4;
+  table.sigma_m = 1e-4 / std::pow(2.0, 1.0 / 6.0);  // the LJ minimum at r0
+  table.stiffness_N_per_m = {1.0};
+  table.failure_length_m = {1.05e-4};
+  table.mass_kg = {1.0};
+  table.epsilon_J = {1e-9};
+  BondSlots bonds;
+  bonds.resize(s.size());
+  NeighborListBuilder().build(s, 1.3e-4, list, &bonds);
+  EXPECT_THROW(compute_forces(s, bonds, list, table, 0.0, nullptr, nullptr, SlotPath::fastest,
+                              MeanStretch::computed, &balance),
+               std::invalid_argument);
+  // The right count passes.
+  balance.rebalance(s.size(), nullptr);
+  EXPECT_NO_THROW(compute_forces(s, bonds, list, table, 0.0, nullptr, nullptr, SlotPath::fastest,
+                                 MeanStretch::computed, &balance));
+  const ThreadRanges fitting(s.size(), nullptr);
+  EXPECT_NO_THROW(open_kick_and_drift(s, inverse_mass, nullptr, 1e-9, Vec3{}, &fitting));
 }
 
 }  // namespace
