@@ -739,9 +739,9 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
                           ThreadBalance* balance) {
   const std::size_t n = s.size();
   // The same ranges of chunks per thread as the drift and the list build (thread_ranges.hpp).
-  check_ranges_fit(balance ? &balance->ranges() : nullptr, n, "force pass");
-  const ThreadRanges own_ranges = balance ? ThreadRanges(0, nullptr) : ThreadRanges(n, asleep);
-  const ThreadRanges& ranges = balance ? balance->ranges() : own_ranges;
+  ThreadRanges own_ranges(0, nullptr);
+  const ThreadRanges& ranges =
+      pass_ranges(balance ? &balance->ranges() : nullptr, n, asleep, own_ranges, "force pass");
   double* chunk_seconds = balance ? balance->chunk_seconds() : nullptr;
   const std::size_t chunks = ranges.chunks();
   const double r0 = table.r0_m, r0_sq = r0 * r0, sigma_sq = table.sigma_m * table.sigma_m;

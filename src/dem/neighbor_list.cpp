@@ -103,9 +103,8 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
   // One pass: each chunk of particles collects its lists into its own buffer,
   // then the buffers are concatenated in chunk order.
   // The same ranges of chunks per thread as the drift and the force pass (thread_ranges.hpp).
-  check_ranges_fit(given_ranges, n, "neighbour build");
-  const ThreadRanges own_ranges = given_ranges ? ThreadRanges(0, nullptr) : ThreadRanges(n, skip);
-  const ThreadRanges& ranges = given_ranges ? *given_ranges : own_ranges;
+  ThreadRanges own_ranges(0, nullptr);
+  const ThreadRanges& ranges = pass_ranges(given_ranges, n, skip, own_ranges, "neighbour build");
   const std::size_t chunks = ranges.chunks();
   if (chunk_lists_.size() < chunks) chunk_lists_.resize(chunks);
   list.offset.resize(n + 1);

@@ -120,13 +120,21 @@ class ThreadRanges {
   std::array<std::size_t, kMaxThreads + 1> first_{};
 };
 
-// Throws std::invalid_argument unless `ranges` (when given) are for n particles: a pass
-// given another state's ranges would leave particles out or run past its arrays.
-inline void check_ranges_fit(const ThreadRanges* ranges, std::size_t n, const char* pass) {
-  if (ranges && ranges->particles() != n)
+// The ranges a pass takes: `given` when there are any, which must be for n particles
+// (std::invalid_argument otherwise, naming the pass: another state's ranges would leave
+// particles out or run past its arrays); else ranges of equal awake particles, made
+// in `own`.
+inline const ThreadRanges& pass_ranges(const ThreadRanges* given, std::size_t n, const std::uint8_t* skip,
+                                       ThreadRanges& own, const char* pass) {
+  if (!given) {
+    own = ThreadRanges(n, skip);
+    return own;
+  }
+  if (given->particles() != n)
     throw std::invalid_argument(std::string(pass) + ": thread ranges for " +
-                                std::to_string(ranges->particles()) + " particles given for " +
+                                std::to_string(given->particles()) + " particles given for " +
                                 std::to_string(n));
+  return *given;
 }
 
 // Ranges that follow the work [ours]. Particles cost the force pass unequally: a

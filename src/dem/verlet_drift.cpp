@@ -19,9 +19,8 @@ DriftSpeeds open_kick_and_drift(ParticleState& s, const std::vector<double>& inv
   double hi[3] = {-kInfinity, -kInfinity, -kInfinity};
   // Min and max are exact: the result is the same for any thread count.
   // The same ranges of chunks per thread as the force pass and the list build (thread_ranges.hpp).
-  check_ranges_fit(given_ranges, n, "drift");
-  const ThreadRanges own_ranges = given_ranges ? ThreadRanges(0, nullptr) : ThreadRanges(n, skip);
-  const ThreadRanges& ranges = given_ranges ? *given_ranges : own_ranges;
+  ThreadRanges own_ranges(0, nullptr);
+  const ThreadRanges& ranges = pass_ranges(given_ranges, n, skip, own_ranges, "drift");
   // The arrays as local pointers: stores through them cannot then move the vectors'
   // own pointers, which the compiler would otherwise reload for every particle.
   double* __restrict x = s.x_m.data(), * __restrict y = s.y_m.data(), * __restrict z = s.z_m.data();
