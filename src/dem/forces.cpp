@@ -770,178 +770,177 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
     slot_s += seconds_between(t0, Clock::now()) * omp_get_max_threads();
   }
 
-#pragma omp parallel num_threads(ranges.threads()) reduction(+ : cleared, slot_s, contact_s, finish_s)
-  {
-    // Each chunk's parts are timed for the phase split and the thread balance; a chunk
-    // starts when the last one ended, and the contacts are timed only where there are any
-    // (the clock costs about 20 ns a reading, 3 per chunk of 256 particles before).
-    Clock::time_point last_end = Clock::now();
-    for (int range = omp_get_thread_num(); range < ranges.threads(); range += omp_get_num_threads())
-      for (std::size_t chunk = ranges.first_chunk(range); chunk < ranges.first_chunk(range + 1); ++chunk) {
-        const std::size_t begin = ranges.chunk_begin(chunk), end = ranges.chunk_end(chunk);
-        double fx[kForceChunk], fy[kForceChunk], fz[kForceChunk];
-        std::uint16_t breaking[kForceChunk];
-        double pair_J = 0, bond_J = 0, min_r2 = kInfinity;
-        std::uint32_t closest = static_cast<std::uint32_t>(begin);
-        [[maybe_unused]] const auto keep_closest = [&](double r2,
-                                                       std::size_t i) {  // the chunk's closest repulsive pair
-          if (r2 < min_r2) {
-            min_r2 = r2;
-            closest = static_cast<std::uint32_t>(i);
-          }
-        };
-        int cached_material = -1;
-        SlotConstants slots;
-        const Clock::time_point t0 = last_end;
+  // Each chunk's parts are timed for the phase split and the thread balance; a chunk
+  // starts when the last one ended (the first when the pass began), and the contacts are
+  // timed only where there are any (the clock costs about 20 ns a reading).
+  Clock::time_point last_end = Clock::now();
+#pragma omp parallel num_threads(ranges.threads()) firstprivate(last_end) \
+    reduction(+ : cleared, slot_s, contact_s, finish_s)
+  for (int range = omp_get_thread_num(); range < ranges.threads(); range += omp_get_num_threads())
+    for (std::size_t chunk = ranges.first_chunk(range); chunk < ranges.first_chunk(range + 1); ++chunk) {
+      const std::size_t begin = ranges.chunk_begin(chunk), end = ranges.chunk_end(chunk);
+      double fx[kForceChunk], fy[kForceChunk], fz[kForceChunk];
+      std::uint16_t breaking[kForceChunk];
+      double pair_J = 0, bond_J = 0, min_r2 = kInfinity;
+      std::uint32_t closest = static_cast<std::uint32_t>(begin);
+      [[maybe_unused]] const auto keep_closest = [&](double r2,
+                                                     std::size_t i) {  // the chunk's closest repulsive pair
+        if (r2 < min_r2) {
+          min_r2 = r2;
+          closest = static_cast<std::uint32_t>(i);
+        }
+      };
+      int cached_material = -1;
+      SlotConstants slots;
+      const Clock::time_point t0 = last_end;
 
-        // 1. Bond-slot partners.
-        for (std::size_t i = begin; i < end; ++i) {
-          if (asleep && asleep[i]) {  // at rest in its lattice: no force, bonds untouched
-            const std::size_t l = i - begin;
-            fx[l] = fy[l] = fz[l] = 0;
-            breaking[l] = 0;
-            continue;
-          }
-          if (s.material[i] != cached_material) {  // materials come in runs of storage order
-            cached_material = s.material[i];
-            slots = slot_constants(table, cached_material, path);
-          }
-          const std::uint32_t* partner = bonds.of(i);
-          SlotSums sum;
-          if (has_slot_partners(partner)) {
-            const unsigned intact = bonds.intact_mask[i];
-            double* plastic = bonds.plastic() ? bonds.plastic_m.data() + i * kMaxBondsPerParticle : nullptr;
-            // Brittle bonds: the variant without empty or broken slots when all 12 bonds
-            // hold. The one for a (001) face (8 bonds) is chosen inside the other variant:
-            // a third branch here made GCC stop inlining the 12-slot loop into this pass,
-            // which cost that loop more than the face variant saves (measured).
-            const auto brittle = [&]<bool kMie>() {
-              return intact == kAllSlotsIntact ? slot_forces<kMeasure, kMie, false, true>(
-                                                     x, y, z, i, partner, intact, plastic, velocities, slots)
-                                               : slot_forces<kMeasure, kMie, false>(
-                                                     x, y, z, i, partner, intact, plastic, velocities, slots);
-            };
-            switch (slots.law) {
-              case SlotLaw::lj_brittle:
-                sum = brittle.template operator()<false>();
-                break;
-              case SlotLaw::lj_ductile:
-                sum = slot_forces<kMeasure, false, true>(x, y, z, i, partner, intact, plastic, velocities,
-                                                         slots);
-                break;
-              case SlotLaw::mie_brittle:
-                sum = brittle.template operator()<true>();
-                break;
-              case SlotLaw::mie_ductile:
-                sum = slot_forces<kMeasure, true, true>(x, y, z, i, partner, intact, plastic, velocities,
-                                                        slots);
-                break;
-              case SlotLaw::general:
-                sum = slot_forces_general<kMeasure>(x, y, z, s, velocities.dt_s, i, bonds, table,
-                                                    cached_material, slots.fail_sq);
-                break;
-              case SlotLaw::lj_deviatoric:
-                sum = slot_forces_deviatoric_vector<kMeasure, false>(x, y, z, i, bonds, velocities, slots);
-                break;
-              case SlotLaw::mie_deviatoric:
-                sum = slot_forces_deviatoric_vector<kMeasure, true>(x, y, z, i, bonds, velocities, slots);
-                break;
-              case SlotLaw::deviatoric:
-                sum = slot_forces_deviatoric<kMeasure>(x, y, z, s, velocities.dt_s, i, bonds, table,
-                                                       cached_material, slots);
-                break;
-            }
-          }
-          if (sum.heat_J != 0) bonds.plastic_heat_J[i] += sum.heat_J;
+      // 1. Bond-slot partners.
+      for (std::size_t i = begin; i < end; ++i) {
+        if (asleep && asleep[i]) {  // at rest in its lattice: no force, bonds untouched
           const std::size_t l = i - begin;
-          fx[l] = sum.fx;
-          fy[l] = sum.fy;
-          fz[l] = sum.fz;
-          breaking[l] = static_cast<std::uint16_t>(sum.breaking);
-          if constexpr (kMeasure) {
-            pair_J += sum.pair_J;
-            bond_J += sum.bond_J;
-            keep_closest(sum.min_r2, i);
+          fx[l] = fy[l] = fz[l] = 0;
+          breaking[l] = 0;
+          continue;
+        }
+        if (s.material[i] != cached_material) {  // materials come in runs of storage order
+          cached_material = s.material[i];
+          slots = slot_constants(table, cached_material, path);
+        }
+        const std::uint32_t* partner = bonds.of(i);
+        SlotSums sum;
+        if (has_slot_partners(partner)) {
+          const unsigned intact = bonds.intact_mask[i];
+          double* plastic = bonds.plastic() ? bonds.plastic_m.data() + i * kMaxBondsPerParticle : nullptr;
+          // Brittle bonds: the variant without empty or broken slots when all 12 bonds
+          // hold. The one for a (001) face (8 bonds) is chosen inside the other variant:
+          // a third branch here made GCC stop inlining the 12-slot loop into this pass,
+          // which cost that loop more than the face variant saves (measured).
+          const auto brittle = [&]<bool kMie>() {
+            return intact == kAllSlotsIntact ? slot_forces<kMeasure, kMie, false, true>(
+                                                   x, y, z, i, partner, intact, plastic, velocities, slots)
+                                             : slot_forces<kMeasure, kMie, false>(x, y, z, i, partner, intact,
+                                                                                  plastic, velocities, slots);
+          };
+          switch (slots.law) {
+            case SlotLaw::lj_brittle:
+              sum = brittle.template operator()<false>();
+              break;
+            case SlotLaw::lj_ductile:
+              sum =
+                  slot_forces<kMeasure, false, true>(x, y, z, i, partner, intact, plastic, velocities, slots);
+              break;
+            case SlotLaw::mie_brittle:
+              sum = brittle.template operator()<true>();
+              break;
+            case SlotLaw::mie_ductile:
+              sum =
+                  slot_forces<kMeasure, true, true>(x, y, z, i, partner, intact, plastic, velocities, slots);
+              break;
+            case SlotLaw::general:
+              sum = slot_forces_general<kMeasure>(x, y, z, s, velocities.dt_s, i, bonds, table,
+                                                  cached_material, slots.fail_sq);
+              break;
+            case SlotLaw::lj_deviatoric:
+              sum = slot_forces_deviatoric_vector<kMeasure, false>(x, y, z, i, bonds, velocities, slots);
+              break;
+            case SlotLaw::mie_deviatoric:
+              sum = slot_forces_deviatoric_vector<kMeasure, true>(x, y, z, i, bonds, velocities, slots);
+              break;
+            case SlotLaw::deviatoric:
+              sum = slot_forces_deviatoric<kMeasure>(x, y, z, s, velocities.dt_s, i, bonds, table,
+                                                     cached_material, slots);
+              break;
           }
         }
-        const Clock::time_point t1 = Clock::now();
-
-        // 2. Other contacts: LJ repulsion for list pairs closer than r0 (most chunks of an
-        // intact solid have none: its pairs are slot partners).
-        const bool chunk_has_contacts = contacts.offset[end] != contacts.offset[begin];
-        for (std::size_t i = begin; chunk_has_contacts && i < end; ++i) {
-          const std::uint32_t first = contacts.offset[i], count = contacts.offset[i + 1] - first;
-          if (count == 0) continue;
-          ContactSums c;
-          if (lennard_jones)
-            contact_forces<kMeasure>(x, y, z, s.material.data(), i, contacts.index.data() + first, count,
-                                     table, r0_sq, sigma_sq, c);
-          else
-            contact_forces_general<kMeasure>(x, y, z, s.material.data(), i, contacts.index.data() + first,
-                                             count, table, c);
-          const std::size_t l = i - begin;
-          fx[l] += c.fx;
-          fy[l] += c.fy;
-          fz[l] += c.fz;
-          if constexpr (kMeasure) {
-            pair_J += c.pair_J;
-            keep_closest(c.min_r2, i);
-          }
-        }
-        const Clock::time_point t2 = chunk_has_contacts ? Clock::now() : t1;
-
-        // 3. Bond failures (rare), then forces out and the closing half kick.
-        for (std::size_t i = begin; i < end; ++i) {
-          const std::size_t l = i - begin;
-          if (breaking[l]) {
-            const auto mi = static_cast<std::size_t>(s.material[i]);
-            const double m = table.mass_kg[mi];
-            const double xi = x[i], yi = y[i], zi = z[i], k_bond = table.stiffness_N_per_m[mi];
-            double bfx = 0, bfy = 0, bfz = 0, broken_J = 0;
-            std::uint32_t* slot = bonds.of(i);
-            const double* plastic =
-                bonds.plastic() ? bonds.plastic_m.data() + i * kMaxBondsPerParticle : nullptr;
-            for (int b = 0; b < kMaxBondsPerParticle; ++b) {
-              if (!((breaking[l] >> b) & 1u)) continue;
-              const std::uint32_t j = slot[b];
-              const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
-              const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-              // The spring's force and energy at the break (after this step's plastic update).
-              const ForceAndEnergy fe =
-                  plastic ? hooke_elastic(r, (r - r0) - plastic[b], k_bond) : hooke_tension(r, r0, k_bond);
-              broken_J += 0.5 * fe.energy_J;
-              bfx += fe.force_over_r * dx;
-              bfy += fe.force_over_r * dy;
-              bfz += fe.force_over_r * dz;
-              ++cleared;
-            }
-            bonds.intact_mask[i] = static_cast<std::uint16_t>(bonds.intact_mask[i] & ~breaking[l]);
-            double kick_J = 0;  // dK_i of the header: what the broken force would have added
-            if (!s.fixed[i] && half_dt_s > 0) {
-              const double h = half_dt_s / m;
-              const double ux = s.vx_m_per_s[i] + h * fx[l], uy = s.vy_m_per_s[i] + h * fy[l],
-                           uz = s.vz_m_per_s[i] + h * fz[l];
-              const double wx = ux + h * bfx, wy = uy + h * bfy, wz = uz + h * bfz;
-              kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
-            }
-            s.broken_energy_J[i] += broken_J + kick_J;
-          }
-        }
-        write_forces_and_kick(s, table, begin, end, fx, fy, fz, kick_after_pass ? 0.0 : half_dt_s);
-        const Clock::time_point t3 = Clock::now();
-        last_end = t3;
-        slot_s += seconds_between(t0, t1);
-        contact_s += seconds_between(t1, t2);
-        finish_s += seconds_between(t2, t3);
-        if (chunk_seconds) chunk_seconds[chunk] += seconds_between(t0, t3);
+        if (sum.heat_J != 0) bonds.plastic_heat_J[i] += sum.heat_J;
+        const std::size_t l = i - begin;
+        fx[l] = sum.fx;
+        fy[l] = sum.fy;
+        fz[l] = sum.fz;
+        breaking[l] = static_cast<std::uint16_t>(sum.breaking);
         if constexpr (kMeasure) {
-          energies->pair_J[chunk] = pair_J;
-          energies->bond_J[chunk] = bond_J;
-          energies->min_pair_distance_m[chunk] = std::sqrt(min_r2);
-          energies->closest_particle[chunk] = closest;
+          pair_J += sum.pair_J;
+          bond_J += sum.bond_J;
+          keep_closest(sum.min_r2, i);
         }
       }
-  }
+      const Clock::time_point t1 = Clock::now();
+
+      // 2. Other contacts: LJ repulsion for list pairs closer than r0 (most chunks of an
+      // intact solid have none: its pairs are slot partners).
+      const bool chunk_has_contacts = contacts.offset[end] != contacts.offset[begin];
+      for (std::size_t i = begin; chunk_has_contacts && i < end; ++i) {
+        const std::uint32_t first = contacts.offset[i], count = contacts.offset[i + 1] - first;
+        if (count == 0) continue;
+        ContactSums c;
+        if (lennard_jones)
+          contact_forces<kMeasure>(x, y, z, s.material.data(), i, contacts.index.data() + first, count, table,
+                                   r0_sq, sigma_sq, c);
+        else
+          contact_forces_general<kMeasure>(x, y, z, s.material.data(), i, contacts.index.data() + first,
+                                           count, table, c);
+        const std::size_t l = i - begin;
+        fx[l] += c.fx;
+        fy[l] += c.fy;
+        fz[l] += c.fz;
+        if constexpr (kMeasure) {
+          pair_J += c.pair_J;
+          keep_closest(c.min_r2, i);
+        }
+      }
+      const Clock::time_point t2 = chunk_has_contacts ? Clock::now() : t1;
+
+      // 3. Bond failures (rare), then forces out and the closing half kick.
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::size_t l = i - begin;
+        if (breaking[l]) {
+          const auto mi = static_cast<std::size_t>(s.material[i]);
+          const double m = table.mass_kg[mi];
+          const double xi = x[i], yi = y[i], zi = z[i], k_bond = table.stiffness_N_per_m[mi];
+          double bfx = 0, bfy = 0, bfz = 0, broken_J = 0;
+          std::uint32_t* slot = bonds.of(i);
+          const double* plastic =
+              bonds.plastic() ? bonds.plastic_m.data() + i * kMaxBondsPerParticle : nullptr;
+          for (int b = 0; b < kMaxBondsPerParticle; ++b) {
+            if (!((breaking[l] >> b) & 1u)) continue;
+            const std::uint32_t j = slot[b];
+            const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+            const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+            // The spring's force and energy at the break (after this step's plastic update).
+            const ForceAndEnergy fe =
+                plastic ? hooke_elastic(r, (r - r0) - plastic[b], k_bond) : hooke_tension(r, r0, k_bond);
+            broken_J += 0.5 * fe.energy_J;
+            bfx += fe.force_over_r * dx;
+            bfy += fe.force_over_r * dy;
+            bfz += fe.force_over_r * dz;
+            ++cleared;
+          }
+          bonds.intact_mask[i] = static_cast<std::uint16_t>(bonds.intact_mask[i] & ~breaking[l]);
+          double kick_J = 0;  // dK_i of the header: what the broken force would have added
+          if (!s.fixed[i] && half_dt_s > 0) {
+            const double h = half_dt_s / m;
+            const double ux = s.vx_m_per_s[i] + h * fx[l], uy = s.vy_m_per_s[i] + h * fy[l],
+                         uz = s.vz_m_per_s[i] + h * fz[l];
+            const double wx = ux + h * bfx, wy = uy + h * bfy, wz = uz + h * bfz;
+            kick_J = 0.5 * m * ((wx * wx + wy * wy + wz * wz) - (ux * ux + uy * uy + uz * uz));
+          }
+          s.broken_energy_J[i] += broken_J + kick_J;
+        }
+      }
+      write_forces_and_kick(s, table, begin, end, fx, fy, fz, kick_after_pass ? 0.0 : half_dt_s);
+      const Clock::time_point t3 = Clock::now();
+      last_end = t3;
+      slot_s += seconds_between(t0, t1);
+      contact_s += seconds_between(t1, t2);
+      finish_s += seconds_between(t2, t3);
+      if (chunk_seconds) chunk_seconds[chunk] += seconds_between(t0, t3);
+      if constexpr (kMeasure) {
+        energies->pair_J[chunk] = pair_J;
+        energies->bond_J[chunk] = bond_J;
+        energies->min_pair_distance_m[chunk] = std::sqrt(min_r2);
+        energies->closest_particle[chunk] = closest;
+      }
+    }
   if (kick_after_pass) {
     const Clock::time_point t0 = Clock::now();
 #pragma omp parallel for schedule(static)

@@ -82,7 +82,7 @@ void NeighborListBuilder::prepare_grid(const ParticleState& s, double radius_m) 
 
 void NeighborListBuilder::build(const ParticleState& s, double radius_m, NeighborList& list,
                                 const BondSlots* slot_partners, const std::uint8_t* skip,
-                                const ThreadRanges* given_ranges, Scratch sorted) {
+                                const ThreadRanges* given_ranges, NeighborBuildScratch sorted) {
   const std::size_t n = s.size();
   prepare_grid(s, radius_m);
   if (!sorted.x) {
@@ -144,8 +144,8 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
               list.index.begin() + list.offset[ranges.chunk_begin(chunk)]);
 }
 
-void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i, const Scratch& sorted,
-                                            Candidates& near) const {
+void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i,
+                                            const NeighborBuildScratch& sorted, Candidates& near) const {
   // The cell from the position, as prepare_grid found it (pack() wraps it into the key).
   const std::int64_t cx = cell_of(s.x_m[i]), cy = cell_of(s.y_m[i]), cz = cell_of(s.z_m[i]);
   near.cell = cell_key_[i];

@@ -44,8 +44,6 @@ struct NeighborBuildScratch {
 
 class NeighborListBuilder {
  public:
-  using Scratch = NeighborBuildScratch;
-
   // Rebuilds `list` for the current positions with the given radius, leaving out
   // each particle's bond-slot partners when `slot_partners` is given. Particles
   // flagged in `skip` get an empty list (sleeping bodies: nothing is within reach).
@@ -53,7 +51,7 @@ class NeighborListBuilder {
   // otherwise ranges of equal awake particles; the list is the same either way.
   void build(const ParticleState& state, double radius_m, NeighborList& list,
              const BondSlots* slot_partners = nullptr, const std::uint8_t* skip = nullptr,
-             const ThreadRanges* ranges = nullptr, Scratch scratch = {});
+             const ThreadRanges* ranges = nullptr, NeighborBuildScratch scratch = {});
 
   // Sorts the particles into the hashed grid for `radius_m` without building a list;
   // then for_each_within() visits the pairs. Used to find the initial bonds.
@@ -105,7 +103,7 @@ class NeighborListBuilder {
   };
   // Fills `near` with the particles of the 27 cells around particle i's cell, from the
   // positions in bucket order (sorted.x[k] is the position of particle sorted_[k]).
-  void gather_candidates(const ParticleState& s, std::size_t i, const Scratch& sorted,
+  void gather_candidates(const ParticleState& s, std::size_t i, const NeighborBuildScratch& sorted,
                          Candidates& near) const;
   // Appends to `out` the candidates closer than the radius to i, except i and its slot partners.
   void append_within(const ParticleState& s, std::size_t i, Candidates& near, const BondSlots* slot_partners,

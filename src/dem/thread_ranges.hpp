@@ -39,8 +39,8 @@ class ThreadRanges {
   // thread of omp_get_max_threads() (at most kMaxThreads).
   ThreadRanges(std::size_t n, const std::uint8_t* skip) : n_(n) {
     const std::size_t T = start(n);
-    if (!skip) {  // the same count in each range, to a chunk
-      for (std::size_t t = 1; t < T; ++t) first_[t] = chunks_ * t / T;
+    if (!skip) {
+      split_evenly(T);
       return;
     }
     std::size_t awake = 0;
@@ -64,7 +64,7 @@ class ThreadRanges {
     double total = 0;
     for (std::size_t c = 0; c < chunks_; ++c) total += chunk_cost[c];
     if (!(total > 0)) {
-      for (std::size_t t = 1; t < T; ++t) first_[t] = chunks_ * t / T;
+      split_evenly(T);
       return;
     }
     double before = 0;  // the cost of chunks [0, c)
@@ -113,6 +113,10 @@ class ThreadRanges {
     first_[0] = 0;
     first_[T] = chunks_;
     return T;
+  }
+  // The same number of chunks in each of the T ranges, to a chunk.
+  void split_evenly(std::size_t T) {
+    for (std::size_t t = 1; t < T; ++t) first_[t] = chunks_ * t / T;
   }
 
   std::size_t n_ = 0, chunks_ = 0;
