@@ -30,10 +30,22 @@ DriftSpeeds open_kick_and_drift(ParticleState& s, const std::vector<double>& inv
   const std::uint8_t* fixed = s.fixed.data();
   const std::int32_t* material = s.material.data();
   const double* inverse_mass = inverse_mass_per_kg.data();
+  // The positions' cache lines are fetched for writing kWriteAhead particles ahead.
+  // The force pass of the other threads has just read some of them (their particles'
+  // partners across the range boundary, about 5 % of the lines on 2 threads), and a
+  // store to a line that another core holds waits for that copy to be invalidated:
+  // on 2 threads this pass took 1.6 times as long after a force pass as right after
+  // itself. Asked for early, the invalidations overlap (docs/performance.md).
+  constexpr std::size_t kWriteAhead = 64;
 #pragma omp parallel num_threads(ranges.threads()) reduction(max : max_dv2, hi[:3]) reduction(min : lo[:3])
   for (int range = omp_get_thread_num(); range < ranges.threads(); range += omp_get_num_threads()) {
     const std::size_t end = ranges.range_end(range);
     for (std::size_t i = ranges.range_begin(range); i < end; ++i) {
+      if (i % 8 == 0 && i + kWriteAhead < end) {  // once per line of 8 doubles
+        __builtin_prefetch(x + i + kWriteAhead, 1);
+        __builtin_prefetch(y + i + kWriteAhead, 1);
+        __builtin_prefetch(z + i + kWriteAhead, 1);
+      }
       if (skip && skip[i]) continue;
       double vx = 0, vy = 0, vz = 0;  // a fixed particle stays where it is
       if (!fixed[i]) {
