@@ -131,17 +131,32 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
         }
       }
   }
+  // Where each chunk's lists start in the whole list, in chunk order.
+  chunk_list_start_.resize(chunks + 1);
   std::uint64_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total += list.offset[i + 1];
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+    chunk_list_start_[chunk] = static_cast<std::uint32_t>(total);
+    total += chunk_lists_[chunk].size();
     if (total >= 0xffffffffull) throw std::length_error("neighbour list longer than 2^32 entries");
-    list.offset[i + 1] = static_cast<std::uint32_t>(total);
   }
+  chunk_list_start_[chunks] = static_cast<std::uint32_t>(total);
   list.index.resize(total);
-#pragma omp parallel for schedule(static)
-  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
-    std::copy(chunk_lists_[chunk].begin(), chunk_lists_[chunk].end(),
-              list.index.begin() + list.offset[ranges.chunk_begin(chunk)]);
+  // Each thread turns the counts of its own chunks into offsets and copies their lists,
+  // on the ranges of the pass above: a line of offsets stays with the core that wrote
+  // it. (A serial sum over all particles took the lines of the other thread's range; on
+  // the host that serves two vCPUs worst, its next writes there then waited for them.)
+#pragma omp parallel num_threads(ranges.threads())
+  for (int range = omp_get_thread_num(); range < ranges.threads(); range += omp_get_num_threads())
+    for (std::size_t chunk = ranges.first_chunk(range); chunk < ranges.first_chunk(range + 1); ++chunk) {
+      std::uint32_t offset = chunk_list_start_[chunk];
+      const std::size_t end = ranges.chunk_end(chunk);
+      for (std::size_t i = ranges.chunk_begin(chunk); i < end; ++i) {
+        offset += list.offset[i + 1];
+        list.offset[i + 1] = offset;
+      }
+      std::copy(chunk_lists_[chunk].begin(), chunk_lists_[chunk].end(),
+                list.index.begin() + chunk_list_start_[chunk]);
+    }
 }
 
 void NeighborListBuilder::gather_candidates(const ParticleState& s, std::size_t i,
@@ -289,7 +304,8 @@ std::size_t NeighborListBuilder::bytes() const {
   const std::size_t own_scratch =
       (own_scratch_x_.capacity() + own_scratch_y_.capacity() + own_scratch_z_.capacity()) * sizeof(double);
   return lists + own_scratch + cell_key_.capacity() * sizeof(std::uint64_t) +
-         (bucket_start_.capacity() + sorted_.capacity()) * sizeof(std::uint32_t);
+         (bucket_start_.capacity() + sorted_.capacity() + chunk_list_start_.capacity()) *
+             sizeof(std::uint32_t);
 }
 
 NeighborList brute_force_neighbor_list(const ParticleState& s, double radius_m,

@@ -116,6 +116,7 @@ class NeighborListBuilder {
   std::vector<std::uint32_t> bucket_start_;              // size buckets + 1
   std::vector<std::uint32_t> sorted_;                    // particles ordered by bucket, by index within one
   std::vector<std::vector<std::uint32_t>> chunk_lists_;  // per build chunk, reused between builds
+  std::vector<std::uint32_t> chunk_list_start_;          // where each chunk's lists start in the list
   std::vector<double> own_scratch_x_, own_scratch_y_, own_scratch_z_;  // when build() is lent none
 };
 
