@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <experimental/simd>
 #include <stdexcept>
 #if defined(__AVX__)
@@ -14,6 +15,8 @@ namespace hvisim {
 namespace {
 
 namespace stdx = std::experimental;
+
+using Clock = std::chrono::steady_clock;
 
 using Lanes = stdx::fixed_size_simd<double, 4>;
 
@@ -102,14 +105,21 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
 
   // One pass: each chunk of particles collects its lists into its own buffer,
   // then the buffers are concatenated in chunk order.
-  // The same ranges of chunks per thread as the drift and the force pass (thread_ranges.hpp).
+  // The threads' ranges of chunks: the given ones, or ranges balanced by this pass's own
+  // time per chunk at the last build (thread_ranges.hpp), which it times again.
   ThreadRanges own_ranges(0, nullptr);
-  const ThreadRanges& ranges = pass_ranges(given_ranges, n, skip, own_ranges, "neighbour build");
+  if (!given_ranges) balance_.rebalance(n, skip);
+  const ThreadRanges& ranges =
+      given_ranges ? pass_ranges(given_ranges, n, skip, own_ranges, "neighbour build") : balance_.ranges();
+  double* chunk_seconds = given_ranges ? nullptr : balance_.chunk_seconds();
   const std::size_t chunks = ranges.chunks();
   if (chunk_lists_.size() < chunks) chunk_lists_.resize(chunks);
   list.offset.resize(n + 1);
   list.offset[0] = 0;
-#pragma omp parallel num_threads(ranges.threads())
+  // A chunk's time runs from the end of the thread's chunk before (the start of the
+  // pass for its first).
+  Clock::time_point last_end = Clock::now();
+#pragma omp parallel num_threads(ranges.threads()) firstprivate(last_end)
   {
     Candidates near;  // of the last cell seen: particles in storage order share cells in runs
     for (int range = omp_get_thread_num(); range < ranges.threads(); range += omp_get_num_threads())
@@ -128,6 +138,11 @@ void NeighborListBuilder::build(const ParticleState& s, double radius_m, Neighbo
           append_within(s, i, near, slot_partners, out);
           std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
           list.offset[i + 1] = static_cast<std::uint32_t>(out.size() - first);
+        }
+        if (chunk_seconds) {
+          const Clock::time_point now = Clock::now();
+          chunk_seconds[chunk] += std::chrono::duration<double>(now - last_end).count();
+          last_end = now;
         }
       }
   }
@@ -303,7 +318,7 @@ std::size_t NeighborListBuilder::bytes() const {
   for (const auto& l : chunk_lists_) lists += l.capacity() * sizeof(std::uint32_t);
   const std::size_t own_scratch =
       (own_scratch_x_.capacity() + own_scratch_y_.capacity() + own_scratch_z_.capacity()) * sizeof(double);
-  return lists + own_scratch + cell_key_.capacity() * sizeof(std::uint64_t) +
+  return lists + own_scratch + balance_.bytes() + cell_key_.capacity() * sizeof(std::uint64_t) +
          (bucket_start_.capacity() + sorted_.capacity() + chunk_list_start_.capacity()) *
              sizeof(std::uint32_t);
 }

@@ -14,6 +14,7 @@
 
 #include "dem/bond_slots.hpp"
 #include "dem/particle_state.hpp"
+#include "dem/thread_ranges.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -21,8 +22,6 @@
 #include <vector>
 
 namespace hvisim {
-
-class ThreadRanges;  // thread_ranges.hpp
 
 struct NeighborList {
   std::vector<std::uint32_t> offset;  // size N + 1; neighbours of i: index[offset[i] .. offset[i+1])
@@ -48,7 +47,8 @@ class NeighborListBuilder {
   // each particle's bond-slot partners when `slot_partners` is given. Particles
   // flagged in `skip` get an empty list (sleeping bodies: nothing is within reach).
   // The threads take `ranges` when given (for these particles, skipping the same ones),
-  // otherwise ranges of equal awake particles; the list is the same either way.
+  // otherwise ranges balanced by the build's own time per chunk at the build before
+  // (ranges of equal awake particles at the first); the list is the same either way.
   void build(const ParticleState& state, double radius_m, NeighborList& list,
              const BondSlots* slot_partners = nullptr, const std::uint8_t* skip = nullptr,
              const ThreadRanges* ranges = nullptr, NeighborBuildScratch scratch = {});
@@ -61,6 +61,10 @@ class NeighborListBuilder {
   // an unspecified order. Safe to call from many threads at once.
   template <class Visit>
   void for_each_within(const ParticleState& s, std::size_t i, Visit&& visit) const;
+
+  // Drops the chunk times of the last build, so that the next build's ranges count
+  // awake particles (call when the split of the work changed, e.g. a body woke).
+  void forget_thread_times() { balance_.forget(); }
 
   // Heap bytes held between builds.
   std::size_t bytes() const;
@@ -118,6 +122,7 @@ class NeighborListBuilder {
   std::vector<std::vector<std::uint32_t>> chunk_lists_;  // per build chunk, reused between builds
   std::vector<std::uint32_t> chunk_list_start_;          // where each chunk's lists start in the list
   std::vector<double> own_scratch_x_, own_scratch_y_, own_scratch_z_;  // when build() is lent none
+  ThreadBalance balance_;  // the build's thread ranges when it is given none
 };
 
 template <class Visit>

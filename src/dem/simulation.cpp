@@ -62,7 +62,7 @@ void Simulation::rebuild_neighbors() {
   balance_.rebalance(state_.size(), asleep);
   // The force arrays serve as the build's scratch: the drift has read them, and the
   // force pass that follows every build overwrites them.
-  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_, asleep, &balance_.ranges(),
+  builder_.build(state_, table_.list_cutoff_m, neighbors_, &bonds_, asleep, nullptr,
                  {state_.fx_N.data(), state_.fy_N.data(), state_.fz_N.data()});
   rebuild_trigger_.built();
   phase_times_.neighbor_build_s += seconds_since(t);
@@ -171,7 +171,10 @@ bool Simulation::wake_reached_bodies() {
     sleeping_boxes_.erase(sleeping_boxes_.begin() + static_cast<std::ptrdiff_t>(k));
     woke = true;
   }
-  if (woke) balance_.forget();  // the woken particles' chunks were timed asleep
+  if (woke) {  // the woken particles' chunks were timed asleep
+    balance_.forget();
+    builder_.forget_thread_times();
+  }
   if (sleeping_bodies_.empty()) asleep_.clear();
   return woke;
 }

@@ -112,7 +112,7 @@ class Simulation {
   InteractionTable table_;
   NeighborList neighbors_;
   NeighborListBuilder builder_;
-  ThreadBalance balance_;  // the threads' ranges for every pass, rebalanced at each build
+  ThreadBalance balance_;  // the threads' ranges for the drift and the force pass, cut at each build
   PotentialEnergies energies_;
   PhaseTimes phase_times_;
   std::vector<double> inverse_mass_;  // per material, 1/kg

@@ -2,8 +2,9 @@
 // list build) share the particles among threads.
 //
 // Each thread takes one contiguous range of whole chunks of kParticleChunk
-// particles, and the same range in every pass, so that its particles stay in its
-// own cache from one pass to the next. A pass that split the particles otherwise
+// particles, and the same range in the drift and the force pass, so that its
+// particles stay in its own cache from one pass to the next (the list build, every
+// ten to twenty steps, balances its own ranges, which differ by a few chunks). A pass that split the particles otherwise
 // (a dynamic schedule, or chunks dealt round-robin, whose neighbours the hardware
 // prefetcher pulls across) fetches much of its data from the other core's cache:
 // on a two-vCPU virtual machine the drift then ran slower on 2 threads than on 1
@@ -147,9 +148,12 @@ inline const ThreadRanges& pass_ranges(const ThreadRanges* given, std::size_t n,
 // impact zone behind (the benchmark scene on 2 threads: the threads waited for each
 // other in about 10 % of the pass's time over 1000 steps, 20 % near the end; 2 % with
 // these ranges, docs/performance.md). The force pass adds each chunk's time to chunk_seconds();
-// rebalance() splits the chunks by that time, and the drift, the list build and the
-// force pass all use the result (the same ranges in every pass, as above). The times
-// only move work between threads: the results are the same bits.
+// rebalance() splits the chunks by that time, and the drift and the force pass use the
+// result (the same ranges in both, as above). The list build keeps a ThreadBalance of
+// its own, timed by its own chunks: its cost per particle follows the candidates, not
+// the bonds and contacts (on 2 threads the ranges of the force pass left one thread
+// 5 to 10 % longer in the build). The times only move work between threads: the
+// results are the same bits.
 class ThreadBalance {
  public:
   const ThreadRanges& ranges() const { return ranges_; }

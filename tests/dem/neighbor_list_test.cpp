@@ -1,6 +1,7 @@
 // The cell-list neighbour search gives exactly the brute-force pairs, in the same order.
 #include "dem/neighbor_list.hpp"
 #include "dem/system_builder.hpp"
+#include "dem/thread_ranges.hpp"
 #include "geometry/lattice.hpp"
 
 #include <gtest/gtest.h>
@@ -202,6 +203,51 @@ TEST(NeighborList, BuildIsIndependentOfTheThreadCount) {
   NeighborListBuilder().build(c.state, c.radius_m, two, &c.bonds);
   omp_set_num_threads(saved);
   expect_equal_lists(one, two);
+}
+
+// Given no ranges, a builder splits the particles among its threads by its own time
+// per chunk at the build before. Its next builds, of the same particles, with some
+// skipped, after its times were forgotten, or of fewer particles (the times then no
+// longer fit), give the lists of a fresh builder.
+TEST(NeighborList, BuildsOnRangesTimedAtTheBuildBeforeGiveTheListsOfAFreshBuilder) {
+  const BondedCloud c = perturbed_bonded_lattice();
+  const std::size_t n = c.state.size();
+  ASSERT_GE(ThreadRanges::chunks_for(n), 4u);  // two threads of two chunks or more
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(2);
+  NeighborListBuilder reused;
+  NeighborList first, fresh;
+  reused.build(c.state, c.radius_m, first, &c.bonds);
+  for (int again = 0; again < 3; ++again) {
+    NeighborList list;
+    reused.build(c.state, c.radius_m, list, &c.bonds);
+    expect_equal_lists(list, first);
+  }
+  std::vector<std::uint8_t> skip(n, 0);
+  std::fill(skip.begin(), skip.begin() + static_cast<std::ptrdiff_t>(n / 3), 1);
+  NeighborList skipped, skipped_fresh;
+  reused.build(c.state, c.radius_m, skipped, &c.bonds, skip.data());
+  NeighborListBuilder().build(c.state, c.radius_m, skipped_fresh, &c.bonds, skip.data());
+  expect_equal_lists(skipped, skipped_fresh);
+  EXPECT_EQ(skipped.count(0), 0u);
+  EXPECT_GT(skipped.count(n / 2), 0u);
+  reused.forget_thread_times();
+  NeighborList after_forgetting;
+  reused.build(c.state, c.radius_m, after_forgetting, &c.bonds);
+  expect_equal_lists(after_forgetting, first);
+
+  ParticleState fewer;
+  fewer.resize(n - 300);
+  for (std::size_t i = 0; i < fewer.size(); ++i) {
+    fewer.id[i] = i;
+    fewer.x_m[i] = c.state.x_m[i];
+    fewer.y_m[i] = c.state.y_m[i];
+    fewer.z_m[i] = c.state.z_m[i];
+  }
+  NeighborList of_fewer;
+  reused.build(fewer, c.radius_m, of_fewer);
+  omp_set_num_threads(saved);
+  expect_equal_lists(of_fewer, brute_force_neighbor_list(fewer, c.radius_m));
 }
 
 // A build may be lent scratch arrays (the engine lends its force arrays): the list is
