@@ -4,9 +4,10 @@
 // Each thread takes one contiguous range of whole chunks of kParticleChunk
 // particles, and the same range in the drift and the force pass, so that its
 // particles stay in its own cache from one pass to the next (the list build, every
-// ten to twenty steps, balances its own ranges, which differ by a few chunks). A pass that split the particles otherwise
-// (a dynamic schedule, or chunks dealt round-robin, whose neighbours the hardware
-// prefetcher pulls across) fetches much of its data from the other core's cache:
+// ten to twenty steps, balances its own ranges, which differ by a few chunks). A
+// pass that split the particles otherwise (a dynamic schedule, or chunks dealt
+// round-robin, whose neighbours the hardware prefetcher pulls across) fetches much
+// of its data from the other core's cache:
 // on a two-vCPU virtual machine the drift then ran slower on 2 threads than on 1
 // (docs/performance.md, "Threads that keep their particles").
 //

@@ -216,7 +216,7 @@ TEST(NeighborList, BuildsOnRangesTimedAtTheBuildBeforeGiveTheListsOfAFreshBuilde
   const int saved = omp_get_max_threads();
   omp_set_num_threads(2);
   NeighborListBuilder reused;
-  NeighborList first, fresh;
+  NeighborList first;
   reused.build(c.state, c.radius_m, first, &c.bonds);
   for (int again = 0; again < 3; ++again) {
     NeighborList list;
