@@ -738,7 +738,7 @@ ForcePassStats force_pass(ParticleState& s, BondSlots& bonds, const NeighborList
                           const std::uint8_t* asleep, SlotPath path, MeanStretch mean_stretch,
                           ThreadBalance* balance) {
   const std::size_t n = s.size();
-  // The same ranges of chunks per thread as the drift and the list build (thread_ranges.hpp).
+  // The same ranges of chunks per thread as the drift (thread_ranges.hpp).
   ThreadRanges own_ranges(0, nullptr);
   const ThreadRanges& ranges =
       pass_ranges(balance ? &balance->ranges() : nullptr, n, asleep, own_ranges, "force pass");

@@ -13,8 +13,8 @@
 //
 // The ranges hold about the same number of particles that the passes do not skip
 // (sleeping bodies, a rank's ghosts), so a body that sleeps in one block of the
-// storage order does not leave a thread idle; or, where the force pass's time per
-// chunk has been measured (ThreadBalance), about the same time of that pass. Which
+// storage order does not leave a thread idle; or, where a pass's time per chunk has
+// been measured (ThreadBalance), about the same time of that pass. Which
 // thread computes a particle never changes its result: each particle's sums are its
 // own, in a fixed order.
 #pragma once

@@ -18,7 +18,7 @@ DriftSpeeds open_kick_and_drift(ParticleState& s, const std::vector<double>& inv
   double lo[3] = {kInfinity, kInfinity, kInfinity};
   double hi[3] = {-kInfinity, -kInfinity, -kInfinity};
   // Min and max are exact: the result is the same for any thread count.
-  // The same ranges of chunks per thread as the force pass and the list build (thread_ranges.hpp).
+  // The same ranges of chunks per thread as the force pass (thread_ranges.hpp).
   ThreadRanges own_ranges(0, nullptr);
   const ThreadRanges& ranges = pass_ranges(given_ranges, n, skip, own_ranges, "drift");
   // The arrays as local pointers: stores through them cannot then move the vectors'
