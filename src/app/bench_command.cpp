@@ -20,6 +20,16 @@
 namespace hvisim {
 namespace {
 
+// {"cpus": [a, b], "before_steps": ns, "after_steps": ns}, or null where not measured.
+nlohmann::ordered_json round_trip_json(const BenchResult& r) {
+  if (!r.round_trip_before || !r.round_trip_after) return nullptr;
+  nlohmann::ordered_json j;
+  j["cpus"] = {r.round_trip_before->cpu_a, r.round_trip_before->cpu_b};
+  j["before_steps"] = r.round_trip_before->round_trip_ns;
+  j["after_steps"] = r.round_trip_after->round_trip_ns;
+  return j;
+}
+
 nlohmann::ordered_json to_json(const BenchResult& r) {
   nlohmann::ordered_json j;
   j["scene"] = r.scene;
@@ -46,6 +56,7 @@ nlohmann::ordered_json to_json(const BenchResult& r) {
   j["neighbor_builds"] = r.neighbor_builds;
   j["energy_drift"] = r.energy_drift;
   j["state_checksum"] = r.state_checksum;
+  j["core_round_trip_ns"] = round_trip_json(r);
   j["ranks"] = r.ranks;
   if (r.ranks > 1)
     j["distributed"] = {{"imbalance", r.imbalance},
@@ -111,6 +122,12 @@ void print_table(const BenchResult& r) {
       r.contacts_per_particle, r.slot_partners_per_particle, r.bonds_per_particle_start,
       r.bonds_per_particle_end, r.bonds_broken);
   fmt::print("check      energy drift {:.2e}, state checksum {}\n", r.energy_drift, r.state_checksum);
+  if (r.round_trip_before && r.round_trip_after)
+    fmt::print(
+        "machine    a cache line from CPU {} to CPU {} and back: {:.0f} ns before the steps, {:.0f} ns "
+        "after\n",
+        r.round_trip_before->cpu_a, r.round_trip_before->cpu_b, r.round_trip_before->round_trip_ns,
+        r.round_trip_after->round_trip_ns);
 }
 
 }  // namespace

@@ -45,12 +45,14 @@ BenchResult run_bench(const BenchOptions& o) {
   r.bonds_per_particle_start = per_particle(2.0 * static_cast<double>(start.bonds_intact), n);
   const PhaseTimes setup_phases = sim.phase_times();
 
+  r.round_trip_before = measure_core_round_trip();
   const Clock::time_point stepping_start = Clock::now();
   for (std::int64_t step = 1; step <= o.steps; ++step) {
     sim.step(step == o.steps);
     if (o.progress && (step % 10 == 0 || step == o.steps)) o.progress(step, sim.time_s());
   }
   r.stepping_s = seconds_since(stepping_start);
+  r.round_trip_after = measure_core_round_trip();
   r.particle_steps_per_second =
       r.stepping_s > 0 ? static_cast<double>(n) * static_cast<double>(o.steps) / r.stepping_s : 0.0;
   const PhaseTimes& p = sim.phase_times();

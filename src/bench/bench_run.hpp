@@ -3,12 +3,14 @@
 #pragma once
 
 #include "bench/bench_scene.hpp"
+#include "bench/core_round_trip.hpp"
 #include "dem/simulation.hpp"
 #include "parallel/communicator.hpp"
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace hvisim {
@@ -51,6 +53,9 @@ struct BenchResult {
   std::size_t neighbor_builds = 0;
   double energy_drift = 0;  // |E_end - E_0| / E_0
   std::string state_checksum;
+  // The machine's core-to-core round trip (core_round_trip.hpp), just before and just
+  // after the steps; none in a distributed run or on one CPU.
+  std::optional<CoreRoundTrip> round_trip_before, round_trip_after;
   // A distributed run (run_bench_distributed): ranks > 1, the phases are the slowest
   // rank's, and these describe the decomposition at the end.
   int ranks = 1;

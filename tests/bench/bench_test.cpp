@@ -262,6 +262,15 @@ TEST(BenchCli, JsonHasTheMeasuredFiguresAsNumbers) {
     EXPECT_GE(j["phases"][key].get<double>(), 0.0) << key;
   }
   EXPECT_GT(j["phases"]["output"].get<double>(), 0.0);  // one snapshot is written and timed by default
+  // The core-to-core round trip: null on one CPU, else the two CPUs and two times in ns.
+  ASSERT_TRUE(j.contains("core_round_trip_ns"));
+  const nlohmann::json& trip = j["core_round_trip_ns"];
+  if (!trip.is_null()) {
+    ASSERT_TRUE(trip["cpus"].is_array());
+    EXPECT_EQ(trip["cpus"].size(), 2u);
+    EXPECT_GT(trip["before_steps"].get<double>(), 0.0);
+    EXPECT_GT(trip["after_steps"].get<double>(), 0.0);
+  }
 }
 
 TEST(BenchCli, UnknownSceneIsBadInput) {
