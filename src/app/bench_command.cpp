@@ -165,7 +165,8 @@ int bench_command(const BenchCommandOptions& options) {
   if (!options.json && parallel::Communicator::world().rank() == 0)
     o.progress = [&](std::int64_t done, double time_s) {
       if (!progress)
-        progress.emplace(o.steps, time_s * static_cast<double>(o.steps) / static_cast<double>(done), false);
+        progress.emplace(o.steps, time_s * static_cast<double>(o.steps) / static_cast<double>(done), false,
+                         stderr, done);
       if (done < o.steps)
         progress->update(done, time_s);
       else

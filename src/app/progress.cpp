@@ -12,8 +12,10 @@ std::string format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
-Progress::Progress(std::int64_t total_steps, double total_time_s, bool quiet, std::FILE* out)
+Progress::Progress(std::int64_t total_steps, double total_time_s, bool quiet, std::FILE* out,
+                   std::int64_t first_step)
     : total_steps_(total_steps),
+      first_step_(first_step),
       total_time_s_(total_time_s),
       quiet_(quiet),
       terminal_(isatty(fileno(out)) != 0),
@@ -22,7 +24,7 @@ Progress::Progress(std::int64_t total_steps, double total_time_s, bool quiet, st
       last_print_(start_) {}
 
 void Progress::update(std::int64_t step, double time_s) {
-  if (quiet_) return;
+  if (quiet_ || step <= first_step_) return;  // no step timed yet
   const auto now = Clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
   if (terminal_) {
@@ -42,7 +44,7 @@ void Progress::finish(std::int64_t step, double time_s) {
 
 void Progress::print(std::int64_t step, double time_s, bool final_line) {
   const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
-  const double rate = wall > 0 ? static_cast<double>(step) / wall : 0.0;
+  const double rate = wall > 0 ? static_cast<double>(step - first_step_) / wall : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_steps_ - step) / rate : 0.0;
   const std::string line = fmt::format("t = {:.3f} / {:.3f} us | step {} / {} | {:.0f} steps/s | {} {}",
                                        time_s * 1e6, total_time_s_ * 1e6, step, total_steps_, rate,

@@ -11,7 +11,10 @@ namespace hvisim {
 
 class Progress {
  public:
-  Progress(std::int64_t total_steps, double total_time_s, bool quiet, std::FILE* out = stderr);
+  // The clock starts now, at step `first_step`: the rate and the ETA count the steps
+  // done after it (a caller that learns the totals only after a few steps passes those).
+  Progress(std::int64_t total_steps, double total_time_s, bool quiet, std::FILE* out = stderr,
+           std::int64_t first_step = 0);
   void update(std::int64_t step, double time_s);
   void finish(std::int64_t step, double time_s);
 
@@ -20,6 +23,7 @@ class Progress {
 
   using Clock = std::chrono::steady_clock;
   std::int64_t total_steps_;
+  std::int64_t first_step_;
   double total_time_s_;
   bool quiet_;
   bool terminal_;

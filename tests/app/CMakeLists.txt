@@ -1,4 +1,5 @@
-hvisim_add_gtest(app_tests SOURCES cli_test.cpp restart_test.cpp ballistic_limit_cli_test.cpp LIBS hvisim_scenario hvisim_checkpoint nlohmann_json::nlohmann_json)
+hvisim_add_gtest(app_tests SOURCES cli_test.cpp restart_test.cpp ballistic_limit_cli_test.cpp progress_test.cpp
+                 LIBS hvisim_app hvisim_scenario hvisim_checkpoint nlohmann_json::nlohmann_json)
 add_dependencies(app_tests hvisim)
 
 # The engine's acceptance scene, end to end through the executable (about 2 minutes on 2 cores).
