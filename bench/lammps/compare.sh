@@ -8,18 +8,8 @@
 # and on 2 MPI ranks (Debian's package has no OPENMP and no BPM
 # package; with a build that has them, add in.bpm_spring.lmp and -sf omp -pk omp 2).
 set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 steps="${1:-1000}"
-hvisim="${HVISIM_BUILD_DIR:-$root/build}/src/app/hvisim"
-lmp="${LMP:-lmp}"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
-rate_of_log() {  # particle-steps/s from LAMMPS's "Loop time of T on P procs for N steps with A atoms"
-  awk '/^Loop time of/ {printf "%.2f", $9 * $12 / $4 / 1e6}' "$1"
-}
 
 best_hvisim() {  # best of 3 runs of hvisim bench --scene lammps ARGS: M particle-steps/s
   for _ in 1 2 3; do

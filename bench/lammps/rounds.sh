@@ -10,23 +10,16 @@
 # LAMMPS's rate is atoms x steps over the "Loop time" of its log; hvisim's is its
 # particle_steps_per_second. LMP=/path/to/lmp and HVISIM_BUILD_DIR pick the programs.
 set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/../.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 rounds="${1:-3}"
 steps="${2:-1000}"
-hvisim="${HVISIM_BUILD_DIR:-$root/build}/src/app/hvisim"
-lmp="${LMP:-lmp}"
 command -v "$lmp" > /dev/null || { echo "rounds.sh: no LAMMPS (set LMP or put lmp on PATH)" >&2; exit 2; }
 [ -x "$hvisim" ] || { echo "rounds.sh: no hvisim at $hvisim (build it, or set HVISIM_BUILD_DIR)" >&2; exit 2; }
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
 lammps() {  # lammps LOG [mpirun args...]: runs the unbreakable deck, prints M particle-steps/s
   local log="$work/$1"
   shift
   "$@" "$lmp" -in "$here/in.harmonic.lmp" -var steps "$steps" -var break no -log "$log" -screen none
-  awk '/^Loop time of/ {printf "%.2f", $9 * $12 / $4 / 1e6}' "$log"
+  rate_of_log "$log"
 }
 
 hvisim_json() {  # hvisim_json FILE ARGS: one bench run's JSON into FILE
