@@ -8,10 +8,14 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <limits>
+#include <system_error>
 #include <thread>
 
 namespace hvisim {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 bool pin_this_thread(int cpu) {
   cpu_set_t set;
@@ -19,6 +23,12 @@ bool pin_this_thread(int cpu) {
   CPU_SET(cpu, &set);
   return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
 }
+
+// The whole measurement stops after this long: where other threads keep one of the two
+// CPUs busy (a loaded machine, OMP_WAIT_POLICY=active), the hand-overs wait whenever
+// the CPU is theirs.
+constexpr std::chrono::milliseconds kBudget{250};
+constexpr std::int64_t kStop = -1;  // the leader's "no more hand-overs" to the partner
 
 }  // namespace
 
@@ -40,45 +50,61 @@ std::optional<CoreRoundTrip> measure_core_round_trip(int exchanges) {
     std::atomic<std::int64_t> value{0};
   } token;
   std::atomic<int> ready{0}, pinned{0};
-  std::array<double, kBatches> batch_ns{};
+  std::array<double, kBatches> batch_ns;
+  batch_ns.fill(std::numeric_limits<double>::infinity());  // batches not timed sort last
+  int batches_timed = 0;
 
-  std::thread partner([&] {
-    pinned += pin_this_thread(cpus[1]) ? 1 : 0;
+  const auto start_together = [&](int cpu) {
+    pinned += pin_this_thread(cpu) ? 1 : 0;
     ++ready;
     while (ready.load() < 2) {
     }
-    if (pinned.load() < 2) return;
-    const std::int64_t last = 2 * per_batch * kBatches;
-    for (std::int64_t odd = 1; odd < last; odd += 2) {
-      while (token.value.load(std::memory_order_acquire) != odd) {
-      }
+    return pinned.load() == 2;
+  };
+  std::thread partner([&] {
+    if (!start_together(cpus[1])) return;
+    for (std::int64_t odd = 1;; odd += 2) {
+      std::int64_t seen;
+      while ((seen = token.value.load(std::memory_order_acquire)) != odd)
+        if (seen == kStop) return;
       token.value.store(odd + 1, std::memory_order_release);
     }
   });
-  std::thread leader([&] {
-    pinned += pin_this_thread(cpus[0]) ? 1 : 0;
-    ++ready;
-    while (ready.load() < 2) {
-    }
-    if (pinned.load() < 2) return;
+  const auto lead = [&] {
+    if (!start_together(cpus[0])) return;
+    const Clock::time_point began = Clock::now();
     std::int64_t even = 0;
-    for (double& ns : batch_ns) {
-      const auto start = std::chrono::steady_clock::now();
-      for (std::int64_t k = 0; k < per_batch; ++k, even += 2) {
+    bool over_budget = false;
+    for (int batch = 0; batch < kBatches && !over_budget; ++batch) {
+      const Clock::time_point start = Clock::now();
+      std::int64_t done = 0;
+      for (; done < per_batch; ++done, even += 2) {
         token.value.store(even + 1, std::memory_order_release);
         while (token.value.load(std::memory_order_acquire) != even + 2) {
         }
+        if (done % 64 == 63 && Clock::now() - began > kBudget) {
+          over_budget = true;
+          ++done;
+          break;
+        }
       }
-      ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count() /
-           static_cast<double>(per_batch);
+      batch_ns[static_cast<std::size_t>(batches_timed++)] =
+          std::chrono::duration<double, std::nano>(Clock::now() - start).count() / static_cast<double>(done);
     }
-  });
-  leader.join();
+    token.value.store(kStop, std::memory_order_release);
+  };
+  try {
+    std::thread leader(lead);
+    leader.join();
+  } catch (const std::system_error&) {  // no second thread: let the partner go
+    pinned = 0;
+    ready = 2;
+  }
   partner.join();
-  if (pinned.load() < 2) return std::nullopt;
+  if (batches_timed == 0) return std::nullopt;
   // The median: a batch in which the host took one of the vCPUs away for a while is left out.
   std::sort(batch_ns.begin(), batch_ns.end());
-  return CoreRoundTrip{cpus[0], cpus[1], batch_ns[kBatches / 2]};
+  return CoreRoundTrip{cpus[0], cpus[1], batch_ns[static_cast<std::size_t>(batches_timed / 2)]};
 }
 
 }  // namespace hvisim

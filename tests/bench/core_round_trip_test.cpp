@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
+#include <atomic>
 #include <cmath>
 #include <thread>
 
@@ -33,6 +34,30 @@ TEST(CoreRoundTrip, IsMeasuredBetweenTwoCpusAndLeavesTheCallersAffinity) {
   EXPECT_TRUE(CPU_ISSET(r->cpu_b, &before));
   // A round trip moves a cache line twice: more than nothing, and finite. (No bound
   // on its speed: this is a measurement of the machine, not a test of it.)
+  EXPECT_GT(r->round_trip_ns, 0.0);
+  EXPECT_TRUE(std::isfinite(r->round_trip_ns));
+}
+
+// A thread spinning on the partner's CPU (as OpenMP workers do with
+// OMP_WAIT_POLICY=active) takes that CPU from the partner for whole time slices: the
+// measurement still ends (at the latest at its time budget) and reports what it timed.
+TEST(CoreRoundTrip, EndsWhileAnotherThreadSpinsOnTheSecondCpu) {
+  if (allowed_cpus() < 2) GTEST_SKIP() << "this process may run on one CPU only";
+  const std::optional<CoreRoundTrip> quiet = measure_core_round_trip(2000);
+  ASSERT_TRUE(quiet.has_value());
+  std::atomic<bool> stop{false};
+  std::thread spinner([&] {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(quiet->cpu_b, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+    while (!stop.load()) {
+    }
+  });
+  const std::optional<CoreRoundTrip> r = measure_core_round_trip(50000);
+  stop = true;
+  spinner.join();
+  ASSERT_TRUE(r.has_value());
   EXPECT_GT(r->round_trip_ns, 0.0);
   EXPECT_TRUE(std::isfinite(r->round_trip_ns));
 }
