@@ -61,7 +61,7 @@ std::optional<CoreRoundTrip> measure_core_round_trip(int exchanges) {
     }
     return pinned.load() == 2;
   };
-  std::thread partner([&] {
+  const auto answer = [&] {
     if (!start_together(cpus[1])) return;
     for (std::int64_t odd = 1;; odd += 2) {
       std::int64_t seen;
@@ -69,7 +69,7 @@ std::optional<CoreRoundTrip> measure_core_round_trip(int exchanges) {
         if (seen == kStop) return;
       token.value.store(odd + 1, std::memory_order_release);
     }
-  });
+  };
   const auto lead = [&] {
     if (!start_together(cpus[0])) return;
     const Clock::time_point began = Clock::now();
@@ -93,6 +93,12 @@ std::optional<CoreRoundTrip> measure_core_round_trip(int exchanges) {
     }
     token.value.store(kStop, std::memory_order_release);
   };
+  std::thread partner;
+  try {
+    partner = std::thread(answer);
+  } catch (const std::system_error&) {  // no thread to be had: nothing measured
+    return std::nullopt;
+  }
   try {
     std::thread leader(lead);
     leader.join();
