@@ -45,9 +45,10 @@ run = {k: json.load(open(f"{work}/{k}.json")) for k in ("h1", "h1u", "h2", "h2u"
 rate = {k: v["particle_steps_per_second"] / 1e6 for k, v in run.items()}
 trip = run["h2"].get("core_round_trip_ns")
 trip_text = f"{trip['before_steps']:.0f} / {trip['after_steps']:.0f}" if trip else "-"
+same = all(run[a]["state_checksum"] == run[b]["state_checksum"] for a, b in (("h1", "h2"), ("h1u", "h2u")))
 print(f"| {at} | {trip_text} | {l1:.2f} | {rate['h1']:.2f} | {rate['h1u']:.2f} | {rate['h2']:.2f} "
       f"| {rate['h2u']:.2f} | {l2:.2f} | {rate['h1'] / l1:.2f} | {rate['h2'] / rate['h1']:.2f} "
       f"| {run['h2']['bytes_per_particle']:.1f} "
-      f"| {'yes' if all(run[a]['state_checksum'] == run[b]['state_checksum'] for a, b in (('h1', 'h2'), ('h1u', 'h2u'))) else 'NO'} |")
+      f"| {'yes' if same else 'NO'} |")
 PY
 done

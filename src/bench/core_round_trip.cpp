@@ -70,6 +70,8 @@ std::optional<CoreRoundTrip> measure_core_round_trip(int exchanges) {
       token.value.store(odd + 1, std::memory_order_release);
     }
   };
+  // The leader is a thread of its own too: pinning the caller (OpenMP's initial thread)
+  // would change the affinity it keeps and hands to the threads it starts later.
   const auto lead = [&] {
     if (!start_together(cpus[0])) return;
     const Clock::time_point began = Clock::now();
