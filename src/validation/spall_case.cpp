@@ -54,14 +54,16 @@ void run_spall_case(const ValidationContext& ctx, CaseReport& report) {
       "bond law (the ductile plateau, the deviatoric cavitation strain; clamped to 200-4000 m/s)"};
   report.data["materials"] = nlohmann::json::array();
   for (const BondModel bond : {BondModel::ductile, BondModel::deviatoric}) {
-    for (const char* name : {"Al6061-T6", "Al2024-T3"}) {
+    // 2017-T4's set has no deviatoric factors (no UTS known): its bond takes the derived
+    // strains on the calibrated lattice, and the spall limit is its own all the same.
+    for (const char* name : {"Al6061-T6", "Al2024-T3", "Al2017-T4"}) {
       if (const int sig = ctx.stop_requested()) throw Interrupted(sig);
       const bool deviatoric = bond == BondModel::deviatoric;
       const MaterialProperties* material = find_material(name);
       if (material == nullptr) throw std::runtime_error(fmt::format("no built-in material {}", name));
       ModelSpec spec;
       spec.spacing_m = 1e-4;
-      spec.calibrated = true;
+      spec.parameters = ParameterSource::calibrated;
       spec.bond = bond;
       const ParticleModel m = derive_particle_model(*material, spec);
       const LatticeElasticity e = measure_lattice_elasticity(m, LatticeType::fcc);
