@@ -50,6 +50,7 @@ nlohmann::json describe_run(const Scenario& scenario, const BuiltSystem& system,
     jm["sigma_m"] = m.sigma_m;
     jm["mie_n"] = m.mie_n;
     jm["mie_m"] = m.mie_m;
+    jm["parameters"] = m.from_calibrated_set ? "calibrated" : "derived";
     jm["bond_model"] = bond_model_name(m.bond);
     jm["failure_strain"] = m.failure_strain;
     jm["yield_strain"] = m.yield_strain;
@@ -98,10 +99,11 @@ std::string describe_run_text(const nlohmann::json& d) {
   }
   for (const auto& m : d["materials"]) {
     out += fmt::format(
-        "  {:<10} m = {:.4g} kg  k = {:.4g} N/m  eps = {:.4g} J  sigma = {:.4g} m  repulsion {}-{}\n",
+        "  {:<10} m = {:.4g} kg  k = {:.4g} N/m  eps = {:.4g} J  sigma = {:.4g} m  repulsion {}-{}  ({})\n",
         m["material"].get<std::string>(), m["particle_mass_kg"].get<double>(),
         m["stiffness_N_per_m"].get<double>(), m["epsilon_J"].get<double>(), m["sigma_m"].get<double>(),
-        m["mie_n"].get<double>(), m["mie_m"].get<double>());
+        m["mie_n"].get<double>(), m["mie_m"].get<double>(),
+        m.value("parameters", "derived") == "calibrated" ? "calibrated set" : "derived");
     const std::string bond = m["bond_model"].get<std::string>();
     if (bond == "brittle")
       out += fmt::format("  {:<10} brittle bond: failure strain {:.4g}\n", "",

@@ -80,7 +80,10 @@ BenchScene make_bench_scene(BenchSceneKind kind, std::size_t target_particles, B
     const MaterialProperties* al = find_material("Al6061-T6");
     if (!al) throw std::logic_error("built-in material Al6061-T6 missing");
     const double r0 = 1e-4;
-    const Scenario s = scene_geometry(r0 / kLjMinimumOverSigma, 5000.0, al->name, scale);
+    Scenario s = scene_geometry(r0 / kLjMinimumOverSigma, 5000.0, al->name, scale);
+    // The derived LJ 12-6 model, as in every recorded benchmark (docs/performance.md); a
+    // run's default takes the calibrated 10-5 set instead.
+    s.model.parameters = ParameterSource::derived;
     const ParticleModel m = derive_particle_model(*al, s.model);
     b.name = "aluminium";
     b.description = fmt::format(

@@ -137,6 +137,7 @@ ParticleModel rederived(const MaterialProperties& material, const CalibrationOpt
                         const ParticleModel& m, std::optional<double> failure_strain = std::nullopt,
                         std::optional<double> hardening = std::nullopt) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the calibration starts from the derivation
   spec.spacing_m = o.spacing_m;
   spec.lattice = o.lattice;
   spec.bond = o.bond;
@@ -313,6 +314,7 @@ CalibrationResult calibrate_material(const MaterialProperties& material, const C
   const std::optional<double> s_target = result.targets.s;  // without shock data the exponents stay
 
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the calibration starts from the derivation
   spec.spacing_m = options.spacing_m;
   spec.lattice = options.lattice;
   spec.bond = options.bond;

@@ -22,6 +22,10 @@ double lattice_volume_per_particle_m3(LatticeType lattice, double spacing_m) {
 
 double mie_sigma_m(double r0_m, double n, double m) { return r0_m * std::pow(m / n, 1.0 / (n - m)); }
 
+bool sets_pair_parameters(const ModelSpec& model) {
+  return model.stiffness_N_per_m || model.epsilon_J || model.sigma_m || model.mie_n || model.mie_m;
+}
+
 ParticleModel derive_particle_model(const MaterialProperties& material, const ModelSpec& model,
                                     std::span<const UserMaterial> user_materials) {
   ParticleModel p;
@@ -31,23 +35,26 @@ ParticleModel derive_particle_model(const MaterialProperties& material, const Mo
 
   p.mass_kg = material.density_kg_per_m3 * lattice_volume_per_particle_m3(model.lattice, r0);
   p.stiffness_N_per_m = 3.0 * r0 * material.bulk_modulus_Pa() / (2.0 * std::sqrt(2.0));
-  const CalibratedSet* set = nullptr;
-  if (model.calibrated) {
-    set = find_calibrated_set(material.name, model.lattice, user_materials);
-    if (!set) {
-      if (const UserMaterial* user = find_user_material(material.name, user_materials))
-        throw std::invalid_argument(fmt::format(
-            "no calibrated set for {} on this lattice: {}; use parameters = \"derived\", or run "
-            "hvisim calibrate --material-file FILE -o DIR and name DIR/{}.material.toml with material_file",
-            material.name,
-            user->calibrated ? "its [material.calibrated] is for the other lattice"
-                             : "it has no [material.calibrated] table",
-            material.name));
+  const bool wants_set = model.parameters == ParameterSource::calibrated ||
+                         (model.parameters == ParameterSource::automatic && !sets_pair_parameters(model));
+  const CalibratedSet* set =
+      wants_set ? find_calibrated_set(material.name, model.lattice, user_materials) : nullptr;
+  if (!set && model.parameters == ParameterSource::calibrated) {
+    if (const UserMaterial* user = find_user_material(material.name, user_materials))
       throw std::invalid_argument(fmt::format(
-          "no calibrated set for {} on this lattice (shipped: {}); use parameters = \"derived\", or run "
-          "hvisim calibrate {} and give its [model] values",
-          material.name, calibrated_set_names(), material.name));
-    }
+          "no calibrated set for {} on this lattice: {}; use parameters = \"auto\" or \"derived\", or run "
+          "hvisim calibrate --material-file FILE -o DIR and name DIR/{}.material.toml with material_file",
+          material.name,
+          user->calibrated ? "its [material.calibrated] is for the other lattice"
+                           : "it has no [material.calibrated] table",
+          material.name));
+    throw std::invalid_argument(fmt::format(
+        "no calibrated set for {} on this lattice (shipped: {}); use parameters = \"auto\" or \"derived\", "
+        "or run hvisim calibrate {} and give its [model] values",
+        material.name, calibrated_set_names(), material.name));
+  }
+  if (set) {
+    p.from_calibrated_set = true;
     p.stiffness_N_per_m *= set->stiffness_factor;
     p.mie_n = set->mie_n;
     p.mie_m = set->mie_m;

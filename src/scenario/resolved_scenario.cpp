@@ -59,7 +59,7 @@ void write_model(const ModelSpec& model, TomlWriter& writer) {
   writer.text("method", "dem", "dem");
   writer.quantity("spacing", model.spacing_m, units::kLength);
   writer.text("lattice", model.lattice == LatticeType::hcp ? "hcp" : "fcc", "fcc | hcp");
-  writer.text("parameters", model.calibrated ? "calibrated" : "derived", "derived | calibrated");
+  writer.text("parameters", parameter_source_name(model.parameters), "auto | derived | calibrated");
   if (model.stiffness_N_per_m) writer.quantity("stiffness", *model.stiffness_N_per_m, units::kStiffness);
   if (model.epsilon_J) writer.quantity("epsilon", *model.epsilon_J, units::kEnergy);
   if (model.sigma_m) writer.quantity("sigma", *model.sigma_m, units::kLength);

@@ -51,7 +51,10 @@ struct ModelSpec {
   std::optional<double> sigma_m;            // LJ length; r0 = 2^(1/6) sigma
   std::optional<double> failure_strain;     // bond breaks when (r - r0)/r0 exceeds this
   BondModel bond = BondModel::brittle;
-  bool calibrated = false;  // parameters = "calibrated": the shipped calibrated set (k factor, exponents)
+  // parameters = "auto" (the default): each material's calibrated set (k factor, exponents) where
+  // it has one and no pair parameter (stiffness, epsilon, sigma, mie_n, mie_m) is given here;
+  // "derived": the derivation alone; "calibrated": the set, required.
+  ParameterSource parameters = ParameterSource::automatic;
   std::optional<double> yield_strain;  // ductile: the bond yields when its elastic stretch / r0 exceeds this
   std::optional<double> hardening;     // ductile: slope of the plastic branch as a fraction of k
   std::optional<double>

@@ -18,6 +18,16 @@ constexpr const char* bond_model_name(BondModel b) {
   return b == BondModel::brittle ? "brittle" : b == BondModel::ductile ? "ductile" : "deviatoric";
 }
 
+// Where a material's pair parameters (k, the repulsive exponents, the ductile strains)
+// come from ([model] parameters; docs/materials.md): its calibrated set where one
+// exists and [model] sets no pair parameter itself (the default); always the
+// derivation from its properties; always its calibrated set (an error without one).
+enum class ParameterSource { automatic, derived, calibrated };
+// The scenario-file name of a parameter source ([model] parameters).
+constexpr const char* parameter_source_name(ParameterSource p) {
+  return p == ParameterSource::automatic ? "auto" : p == ParameterSource::derived ? "derived" : "calibrated";
+}
+
 enum class Method { dem };  // "sph" and others come later on the same scenario format.
 
 }  // namespace hvisim

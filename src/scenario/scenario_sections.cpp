@@ -45,7 +45,7 @@ constexpr std::array<std::string_view, 2> kEdgeNames{"free", "clamped"};
 constexpr std::array<std::string_view, 2> kLatticeNames{"fcc", "hcp"};
 constexpr std::array<std::string_view, 1> kMethodNames{"dem"};
 constexpr std::array<std::string_view, 3> kBondNames{"brittle", "ductile", "deviatoric"};
-constexpr std::array<std::string_view, 2> kParameterNames{"derived", "calibrated"};
+constexpr std::array<std::string_view, 3> kParameterNames{"auto", "derived", "calibrated"};
 
 constexpr Bounds kSpeedBounds{"0", false, "100 km/s", true};
 constexpr Bounds kObliquityBounds{"0 deg", true, "90 deg", false};
@@ -146,7 +146,9 @@ ModelSpec read_model(const toml::table& table, Diagnostics& diagnostics) {
   model.spacing_m = spacing.value_or(spacing_from_sigma.value_or(0.0));
 
   if (reader.choice("lattice", kLatticeNames).value_or("fcc") == "hcp") model.lattice = LatticeType::hcp;
-  model.calibrated = reader.choice("parameters", kParameterNames).value_or("derived") == "calibrated";
+  const std::string parameters = reader.choice("parameters", kParameterNames).value_or("auto");
+  if (parameters == "derived") model.parameters = ParameterSource::derived;
+  if (parameters == "calibrated") model.parameters = ParameterSource::calibrated;
   model.stiffness_N_per_m = reader.quantity("stiffness", kStiffness, kPositive);
   model.epsilon_J = reader.quantity("epsilon", kEnergy, kPositive);
   model.failure_strain = reader.quantity("failure_strain", kDimensionless, {"0", false, "1", false});

@@ -161,7 +161,7 @@ void run_cranfield_case(const ValidationContext& ctx, CaseReport& report) {
       s.speed_m_per_s = v;
       s.plates = {{t, 4 * d, 0, "Al2024-T3"}};
       s.spacing_m = spacing_m;
-      s.calibrated = m.calibrated;
+      s.parameters = m.parameters;
       s.bond = m.bond;
       s.end_time_s = end_time_s;
       s.snapshot_every_s = end_time_s / 4;

@@ -67,7 +67,7 @@ void run_hugoniot_case(const ValidationContext& ctx, CaseReport& report) {
     for (const bool calibrated : {false, true}) {
       ModelSpec spec;
       spec.spacing_m = kSpacing_m;
-      spec.calibrated = calibrated;
+      spec.parameters = calibrated ? ParameterSource::calibrated : ParameterSource::derived;
       spec.bond = calibrated ? BondModel::ductile : BondModel::brittle;
       const ParticleModel model = derive_particle_model(*material, spec);
       const std::string label = fmt::format("{}, {}", name, calibrated ? "calibrated set" : "derived model");

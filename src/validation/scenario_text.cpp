@@ -27,7 +27,7 @@ std::string scenario_toml(const SphereScenario& s) {
   }
   out += "\n[model]\n";
   out += fmt::format("spacing = {}  # m\n", s.spacing_m);
-  out += fmt::format("parameters = \"{}\"\n", s.calibrated ? "calibrated" : "derived");
+  out += fmt::format("parameters = \"{}\"\n", parameter_source_name(s.parameters));
   out += fmt::format("bond = \"{}\"\n", bond_model_name(s.bond));
   out += "\n[run]\n";
   out += fmt::format("end_time = {}  # s after first contact\n", s.end_time_s);

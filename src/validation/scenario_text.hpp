@@ -25,8 +25,8 @@ struct SphereScenario {
   double obliquity_rad = 0;
   std::vector<PlateText> plates;  // in flight order
   double spacing_m = 0;
-  bool calibrated = false;              // [model] parameters = "calibrated"
-  BondModel bond = BondModel::brittle;  // [model] bond
+  ParameterSource parameters = ParameterSource::automatic;  // [model] parameters
+  BondModel bond = BondModel::brittle;                      // [model] bond
   double end_time_s = 0;
   double snapshot_every_s = 0;
 };

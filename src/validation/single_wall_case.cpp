@@ -126,11 +126,11 @@ void run_single_wall_case(const ValidationContext& ctx, CaseReport& report) {
       s.speed_m_per_s = kSpeed_m_per_s;
       s.plates = {{f * p_inf_m, width_m, 0, kMaterial}};
       s.spacing_m = spacing_m;
-      s.calibrated = m.calibrated;
+      s.parameters = m.parameters;
       s.bond = m.bond;
       s.end_time_s = kEndTime_s;
       s.snapshot_every_s = kEndTime_s / 3;
-      const std::string name = fmt::format("wall_{:.0f}_p_inf_{}", 10 * f, m.key);  // wall_26_p_inf_derived
+      const std::string name = fmt::format("wall_{:.0f}_p_inf_{}", 10 * f, m.key);  // wall_26_p_inf_default
       const bool pictures = !ctx.quick && m.key == models.front().key;
       runs.push_back({name, write_case_scenario(case_dir, name, scenario_toml(s)), {}, pictures});
       planned.push_back({m, f, f * p_inf_m});

@@ -92,6 +92,33 @@ TEST(Cli, CalibratedParametersNeedAShippedSetForEveryMaterial) {
   EXPECT_NE(r.output.find("no calibrated set for Al1100-O"), std::string::npos) << r.output;
 }
 
+// The default (parameters = "auto") takes each material's shipped set, the derivation for a
+// material without one, and says which in the JSON and the text.
+TEST(Cli, DefaultParametersAreTheShippedSetsAndTheDerivationWhereNoneShips) {
+  const std::string scenario = std::string(HVISIM_SOURCE_DIR) + "/examples/sphere_on_plate.toml";
+  Result r = run_hvisim("check --json " + scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json d = nlohmann::json::parse(r.output);
+  ASSERT_EQ(d["materials"].size(), 2u);
+  EXPECT_EQ(d["materials"][0]["material"], "Al2017-T4");
+  EXPECT_EQ(d["materials"][0]["parameters"], "calibrated");
+  EXPECT_EQ(d["materials"][1]["parameters"], "calibrated");
+  EXPECT_EQ(d["materials"][1]["mie_n"].get<double>(), 10.0);
+  r = run_hvisim("check --json " + scenario + " --set projectile.material=Al1100-O");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  d = nlohmann::json::parse(r.output);
+  EXPECT_EQ(d["materials"][0]["material"], "Al1100-O");
+  EXPECT_EQ(d["materials"][0]["parameters"], "derived");
+  EXPECT_EQ(d["materials"][0]["mie_n"].get<double>(), 12.0);
+  EXPECT_EQ(d["materials"][1]["parameters"], "calibrated");
+  r = run_hvisim("check " + scenario + " --set model.parameters=derived");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("repulsion 12-6  (derived)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("calibrated set"), std::string::npos) << r.output;
+  r = run_hvisim("check " + scenario);
+  EXPECT_NE(r.output.find("repulsion 10-5  (calibrated set)"), std::string::npos) << r.output;
+}
+
 // A user's material file: Al 6061-T6's values (docs/materials.md) under a name of its own,
 // so that the quick calibration below covers the built-in route's outputs and the file's.
 constexpr const char* kUserMaterialFile = R"([material]

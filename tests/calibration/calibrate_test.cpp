@@ -28,6 +28,7 @@ TEST(Calibration, RescaledFitBringsTheHugoniotCloserToTheMaterialsLine) {
   // The sweeps start at the k whose longitudinal speed is c0 (weak shocks run at it),
   // not at the derived k (K = rho c0^2), whose 12-6 lattice is about sqrt(1.5) c0 fast.
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   const ParticleModel derived = derive_particle_model(al, spec);
   const double c_long = measure_lattice_elasticity(derived, LatticeType::fcc).longitudinal_speed_m_per_s;

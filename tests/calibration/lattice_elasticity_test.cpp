@@ -17,6 +17,7 @@ constexpr double kTol = 1e-4;
 
 ParticleModel al6061_at(double spacing_m) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = spacing_m;
   return derive_particle_model(*find_material("Al6061-T6"), spec);
 }
@@ -107,6 +108,7 @@ TEST(LatticeElasticity, MieExponentsSetThePressureDerivativeAndKeepTheBulkModulu
   for (auto [n, m] : {std::pair{7.0, 3.0}, std::pair{5.0, 2.0}, std::pair{9.0, 4.5}}) {
     const MaterialProperties& al = *find_material("Al6061-T6");
     ModelSpec spec;
+    spec.parameters = ParameterSource::derived;  // the derivation itself
     spec.spacing_m = 1e-4;
     spec.mie_n = n;
     spec.mie_m = m;

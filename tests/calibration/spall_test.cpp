@@ -16,6 +16,7 @@ namespace {
 
 ParticleModel brittle_al(double failure_strain) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.failure_strain = failure_strain;
   return derive_particle_model(*find_material("Al6061-T6"), spec);
@@ -52,6 +53,7 @@ TEST(Spall, BrittleLatticeSpallsAtThreeKTimesTheFailureStrain) {
 
 TEST(Spall, DuctileLatticeSustainsThreeKTimesItsYieldStrain) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.bond = BondModel::ductile;
   spec.yield_strain = 0.005;
@@ -68,6 +70,7 @@ TEST(Spall, DuctileLatticeSustainsThreeKTimesItsYieldStrain) {
 
 TEST(Spall, DeviatoricLatticeSpallsAtThreeKTimesItsCavitationStrainNotAtItsYield) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.bond = BondModel::deviatoric;
   const ParticleModel m = derive_particle_model(*find_material("Al6061-T6"), spec);
@@ -91,6 +94,7 @@ TEST(Spall, ACavitationTimeRaisesTheSpallStrengthTheMoreTheShorterThePulse) {
   // pulse, the overstress goes as (tau / pulse)^(1 / (lambda + 1)) = 4^(1/3) = 1.59.
   const auto sustained = [](double spacing_m) {
     ModelSpec spec;
+    spec.parameters = ParameterSource::derived;  // the derivation itself
     spec.spacing_m = spacing_m;
     spec.bond = BondModel::deviatoric;
     spec.cavitation_time_s = 10e-9;

@@ -17,6 +17,7 @@ namespace {
 
 ParticleModel al6061(BondModel bond) {
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 2e-4;
   spec.bond = bond;
   return derive_particle_model(*find_material("Al6061-T6"), spec);

@@ -44,6 +44,7 @@ TEST(Materials, SoundSpeedFromModuliFollowsIsotropicElasticity) {
 TEST(ModelParameters, DerivationMatchesTheLatticeFormulas) {
   const MaterialProperties& al = *find_material("Al6061-T6");
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 0.2e-3;
   const ParticleModel p = derive_particle_model(al, spec);
   const double r0 = spec.spacing_m;
@@ -63,6 +64,7 @@ TEST(ModelParameters, DerivationMatchesTheLatticeFormulas) {
 TEST(ModelParameters, OverridesReplaceDerivedValuesAndEpsilonFollowsStiffness) {
   const MaterialProperties& al = *find_material("Al6061-T6");
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.stiffness_N_per_m = 2e7;
   spec.failure_strain = 0.1;
@@ -81,6 +83,7 @@ TEST(ModelParameters, OverridesReplaceDerivedValuesAndEpsilonFollowsStiffness) {
 TEST(ModelParameters, MieExponentsKeepTheCurvatureAtR0) {
   const MaterialProperties& al = *find_material("Al6061-T6");
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.mie_n = 7;
   spec.mie_m = 3;
@@ -94,6 +97,7 @@ TEST(ModelParameters, DuctileBondIsDerivedFromYieldUltimateStrengthAndElongation
   const MaterialProperties& al = *find_material("Al6061-T6");
   ASSERT_TRUE(al.ultimate_tensile_strength_Pa && al.elongation_at_break);
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.bond = BondModel::ductile;
   const ParticleModel p = derive_particle_model(al, spec);
@@ -135,6 +139,7 @@ TEST(SpallStrength, IsGradysEnergyLimitFromTheMaterialsOwnPropertiesUnlessMeasur
   EXPECT_EQ(spall_strength_Pa(measured), 1.3e9);
   EXPECT_STREQ(spall_strength_origin(measured), "measured");
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.bond = BondModel::deviatoric;
   EXPECT_DOUBLE_EQ(derive_particle_model(measured, spec).cavitation_strain,
@@ -144,6 +149,7 @@ TEST(SpallStrength, IsGradysEnergyLimitFromTheMaterialsOwnPropertiesUnlessMeasur
 TEST(ModelParameters, DeviatoricBondTakesTheDuctileStrainsAndACavitationStrainFromSpall) {
   const MaterialProperties& al = *find_material("Al6061-T6");
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   spec.bond = BondModel::ductile;
   const ParticleModel ductile = derive_particle_model(al, spec);
@@ -176,9 +182,10 @@ TEST(ModelParameters, CalibratedSetScalesKAndSetsTheExponents) {
   const CalibratedSet* set = find_calibrated_set("Al6061-T6", LatticeType::fcc);
   ASSERT_NE(set, nullptr);
   ModelSpec spec;
+  spec.parameters = ParameterSource::derived;  // the derivation itself
   spec.spacing_m = 1e-4;
   const ParticleModel derived = derive_particle_model(al, spec);
-  spec.calibrated = true;
+  spec.parameters = ParameterSource::calibrated;
   spec.bond = BondModel::ductile;
   const ParticleModel p = derive_particle_model(al, spec);
   EXPECT_DOUBLE_EQ(p.stiffness_N_per_m, set->stiffness_factor * derived.stiffness_N_per_m);
@@ -202,7 +209,7 @@ TEST(ModelParameters, CalibratedDeviatoricBondTakesTheSetsOwnFailureStrainAndHar
   ASSERT_TRUE(set->deviatoric_hardening && set->deviatoric_failure_strain_factor);
   ModelSpec spec;
   spec.spacing_m = 1e-4;
-  spec.calibrated = true;
+  spec.parameters = ParameterSource::calibrated;
   spec.bond = BondModel::deviatoric;
   const ParticleModel p = derive_particle_model(al, spec);
   EXPECT_EQ(p.hardening, *set->deviatoric_hardening);
@@ -211,10 +218,68 @@ TEST(ModelParameters, CalibratedDeviatoricBondTakesTheSetsOwnFailureStrainAndHar
   EXPECT_DOUBLE_EQ(p.failure_strain, *set->deviatoric_failure_strain_factor * *al.elongation_at_break);
 }
 
+// The default, parameters = "auto": the shipped set where the material has one, the
+// derivation where it has none, and the derivation when [model] sets a pair parameter.
+TEST(ModelParameters, AutoTakesTheShippedSetWhereOneExistsAndTheDerivationElsewhere) {
+  ModelSpec spec;
+  ASSERT_EQ(spec.parameters, ParameterSource::automatic);  // the default
+  spec.spacing_m = 1e-4;
+  const MaterialProperties& al6061 = *find_material("Al6061-T6");
+  const CalibratedSet* set = find_calibrated_set("Al6061-T6", LatticeType::fcc);
+  ASSERT_NE(set, nullptr);
+  ModelSpec derived_spec = spec;
+  derived_spec.parameters = ParameterSource::derived;
+  const ParticleModel derived = derive_particle_model(al6061, derived_spec);
+  EXPECT_FALSE(derived.from_calibrated_set);
+  EXPECT_EQ(derived.mie_n, 12.0);
+
+  const ParticleModel automatic = derive_particle_model(al6061, spec);
+  EXPECT_TRUE(automatic.from_calibrated_set);
+  EXPECT_DOUBLE_EQ(automatic.stiffness_N_per_m, set->stiffness_factor * derived.stiffness_N_per_m);
+  EXPECT_EQ(automatic.mie_n, set->mie_n);
+  EXPECT_EQ(automatic.mie_m, set->mie_m);
+  ModelSpec calibrated_spec = spec;
+  calibrated_spec.parameters = ParameterSource::calibrated;
+  const ParticleModel calibrated = derive_particle_model(al6061, calibrated_spec);
+  EXPECT_EQ(automatic.stiffness_N_per_m, calibrated.stiffness_N_per_m);
+  EXPECT_EQ(automatic.epsilon_J, calibrated.epsilon_J);
+
+  // No set for Al 1100-O: the derivation, without an error.
+  ASSERT_EQ(find_calibrated_set("Al1100-O", LatticeType::fcc), nullptr);
+  const MaterialProperties& al1100 = *find_material("Al1100-O");
+  const ParticleModel soft = derive_particle_model(al1100, spec);
+  EXPECT_FALSE(soft.from_calibrated_set);
+  EXPECT_EQ(soft.stiffness_N_per_m, derive_particle_model(al1100, derived_spec).stiffness_N_per_m);
+  // No set on hcp either.
+  ModelSpec hcp = spec;
+  hcp.lattice = LatticeType::hcp;
+  EXPECT_FALSE(derive_particle_model(al6061, hcp).from_calibrated_set);
+
+  // A pair parameter in [model] turns the set off: its exponents under a user's k (or sigma,
+  // the LJ length) would be a model nobody calibrated.
+  const auto with = [&](auto set_override) {
+    ModelSpec s = spec;
+    set_override(s);
+    return derive_particle_model(al6061, s);
+  };
+  const ParticleModel user_k = with([](ModelSpec& s) { s.stiffness_N_per_m = 1e7; });
+  EXPECT_FALSE(user_k.from_calibrated_set);
+  EXPECT_EQ(user_k.mie_n, 12.0);
+  EXPECT_EQ(user_k.stiffness_N_per_m, 1e7);
+  EXPECT_FALSE(with([](ModelSpec& s) { s.epsilon_J = 1e-12; }).from_calibrated_set);
+  EXPECT_FALSE(with([](ModelSpec& s) { s.sigma_m = 1e-4 / std::pow(2.0, 1.0 / 6.0); }).from_calibrated_set);
+  EXPECT_EQ(with([](ModelSpec& s) { s.mie_n = 9; }).mie_m, 6.0);
+  EXPECT_EQ(with([](ModelSpec& s) { s.mie_m = 4; }).mie_n, 12.0);
+  // Other keys keep it: the failure strain, the bond model, the mass.
+  EXPECT_TRUE(with([](ModelSpec& s) { s.failure_strain = 0.1; }).from_calibrated_set);
+  EXPECT_TRUE(with([](ModelSpec& s) { s.bond = BondModel::deviatoric; }).from_calibrated_set);
+  EXPECT_TRUE(with([](ModelSpec& s) { s.mass_kg = 1e-9; }).from_calibrated_set);
+}
+
 TEST(ModelParameters, CalibratedWithoutAShippedSetIsAClearError) {
   ModelSpec spec;
   spec.spacing_m = 1e-4;
-  spec.calibrated = true;
+  spec.parameters = ParameterSource::calibrated;
   try {
     derive_particle_model(*find_material("Al1100-O"), spec);
     FAIL() << "no error";

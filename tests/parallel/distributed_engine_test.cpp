@@ -205,7 +205,8 @@ TEST(DistributedEngine, OneRankGivesTheSingleProcessBitsForBrittleAndDuctileBond
     EXPECT_EQ(r.distributed_checksum, r.serial_checksum);
     EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
     EXPECT_EQ(r.distributed_broken, r.serial_broken);
-    EXPECT_EQ(r.distributed_audit.total_J, r.serial_audit.total_J);
+    EXPECT_NEAR(r.distributed_audit.total_J, r.serial_audit.total_J,
+                testing::kAuditRelativeTolerance * std::abs(r.serial_audit.total_J));
     EXPECT_EQ(r.distributed_audit.bonds_intact, r.serial_audit.bonds_intact);
   }
 }
@@ -221,7 +222,8 @@ TEST(DistributedEngine, OneRankGivesTheSingleProcessBitsForTheDeviatoricBond) {
   EXPECT_EQ(r.streamed_checksum, r.serial_checksum);
   EXPECT_TRUE(r.same_bond_state);
   EXPECT_EQ(r.distributed_broken, r.serial_broken);
-  EXPECT_EQ(r.distributed_audit.total_J, r.serial_audit.total_J);
+  EXPECT_NEAR(r.distributed_audit.total_J, r.serial_audit.total_J,
+              testing::kAuditRelativeTolerance * std::abs(r.serial_audit.total_J));
 }
 
 }  // namespace

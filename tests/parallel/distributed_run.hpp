@@ -41,12 +41,20 @@ inline Scenario small_impact(BondModel bond) {
 }
 
 // The same with the deviatoric bond and a cavitation time of 10 ns [a test's choice]:
-// bonds flow longer and shorter, gather damage, and break.
+// bonds flow longer and shorter, gather damage, and break. On the derived lattice, whose
+// stiffer bonds reach the cavitation strain within the tests' few hundred steps.
 inline Scenario deviatoric_small_impact() {
   Scenario s = small_impact(BondModel::deviatoric);
+  s.model.parameters = ParameterSource::derived;
   s.model.cavitation_time_s = 10e-9;
   return s;
 }
+
+// The audits' energies of two engines agree to round-off, not bit for bit: the state is
+// the same, but after a redistribution the distributed engine holds its particles in
+// another order, and the sums over them round differently (measured: the kinetic energy
+// of the calibrated 6061-T6 impact 1.4e-14 J apart, 3e-16 of it).
+inline constexpr double kAuditRelativeTolerance = 1e-13;
 
 // Runs `steps` steps, or to the scenario's end time if steps = 0; with `sleep`, both
 // engines first let untouched bodies sleep.

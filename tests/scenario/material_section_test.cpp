@@ -161,9 +161,10 @@ TEST(UserMaterial, CalibratedSetOfAUserMaterialScalesTheModel) {
       std::string(kTitanium) + "[material.calibrated]\nstiffness_factor = 0.5\nmie_n = 10\nmie_m = 5\n");
   const Scenario scenario = load_scenario_string(text, "test.toml");
   ModelSpec spec = scenario.model;
+  spec.parameters = ParameterSource::derived;
   const MaterialProperties& ti = scenario.materials[0].properties;
   const ParticleModel derived = derive_particle_model(ti, spec, scenario.materials);
-  spec.calibrated = true;
+  spec.parameters = ParameterSource::calibrated;
   const ParticleModel calibrated = derive_particle_model(ti, spec, scenario.materials);
   EXPECT_DOUBLE_EQ(calibrated.stiffness_N_per_m, 0.5 * derived.stiffness_N_per_m);
   EXPECT_EQ(calibrated.mie_n, 10.0);
@@ -185,7 +186,7 @@ TEST(UserMaterial, DeviatoricFactorsOfACalibratedSetGoToTheDeviatoricBond) {
                                "deviatoric_failure_strain_factor = 0.7\ndeviatoric_hardening = -0.003\n");
   const Scenario scenario = load_scenario_string(text, "test.toml");
   ModelSpec spec = scenario.model;
-  spec.calibrated = true;
+  spec.parameters = ParameterSource::calibrated;
   const MaterialProperties& ti = scenario.materials[0].properties;
   spec.bond = BondModel::deviatoric;
   const ParticleModel deviatoric = derive_particle_model(ti, spec, scenario.materials);

@@ -72,6 +72,8 @@ end_time = "5 us"
   EXPECT_EQ(scenario.plates[0].gap_m, 0.0);
   EXPECT_EQ(scenario.plates[0].edge, PlateEdge::free);
   EXPECT_EQ(scenario.model.lattice, LatticeType::fcc);
+  EXPECT_EQ(scenario.model.parameters, ParameterSource::automatic);  // parameters = "auto"
+  EXPECT_EQ(scenario.model.bond, BondModel::brittle);
   EXPECT_FALSE(scenario.model.stiffness_N_per_m || scenario.model.epsilon_J || scenario.model.sigma_m ||
                scenario.model.failure_strain || scenario.model.mass_kg);
   EXPECT_EQ(scenario.model.skin_fraction, 0.3);
@@ -326,6 +328,20 @@ TEST(ScenarioLoader, ResolvedRoundTrip) {
     const std::string resolved = resolved_scenario_toml(original);
     SCOPED_TRACE(resolved);
     expect_same_scenario(load_scenario_string(resolved, "resolved.toml"), original);
+  }
+}
+
+// Each parameter source is read, written into the resolved scenario by its name, and read back.
+TEST(ScenarioLoader, ParameterSourceIsReadAndWrittenBack) {
+  for (const ParameterSource source :
+       {ParameterSource::automatic, ParameterSource::derived, ParameterSource::calibrated}) {
+    const std::string name = parameter_source_name(source);
+    const Scenario original = load(replaced(kExampleScenario, "spacing = \"0.2 mm\"",
+                                            "spacing = \"0.2 mm\"\nparameters = \"" + name + "\""));
+    EXPECT_EQ(original.model.parameters, source) << name;
+    const std::string resolved = resolved_scenario_toml(original);
+    EXPECT_NE(resolved.find("parameters = \"" + name + "\""), std::string::npos) << resolved;
+    EXPECT_EQ(load_scenario_string(resolved, "resolved.toml").model.parameters, source) << name;
   }
 }
 

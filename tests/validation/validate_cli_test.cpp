@@ -195,7 +195,7 @@ TEST(Validate, AStoppedReportExitsWith128PlusTheSignalAndTheSameCommandContinues
   const fs::path dir = fresh_dir("stop");
   const std::vector<std::string> args{"validate", "--quick", "--only", "cranfield",
                                       "-j",       "2",       "-o",     dir.string()};
-  const Result stopped = run_and_signal(args, "  run CR817_derived", 1.0, SIGTERM);
+  const Result stopped = run_and_signal(args, "  run CR817_default", 1.0, SIGTERM);
   ASSERT_EQ(stopped.exit_code, 128 + SIGTERM) << stopped.output;
   const nlohmann::json report = nlohmann::json::parse(read_file(dir / "report.json"));
   ASSERT_EQ(report["cases"].size(), 1u);

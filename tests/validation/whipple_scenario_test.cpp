@@ -58,22 +58,24 @@ TEST(WhippleScenario, Swift2068MapsToABumperGapAndRearWall) {
   EXPECT_LT(s.model.spacing_m, 0.318e-3);
   EXPECT_GT(s.model.spacing_m, 0.318e-3 / 1.02);
   EXPECT_NEAR(lattice_sphere_mass_ratio(LatticeType::fcc, s.model.spacing_m, 3.18e-3), 1.0, 0.01);
-  EXPECT_FALSE(s.model.calibrated);
+  EXPECT_EQ(s.model.parameters, ParameterSource::automatic);  // the default model
   EXPECT_EQ(s.model.bond, BondModel::brittle);
 }
 
-// The validation cases write the calibrated sets with each bond model (cranfield: ductile
-// and deviatoric next to the derived brittle model).
-TEST(ScenarioText, WritesEveryBondModelAndTheCalibratedSets) {
+// The validation cases write every parameter source with each bond model (cranfield: the
+// calibrated sets with ductile and deviatoric bonds next to the default and the derived model).
+TEST(ScenarioText, WritesEveryBondModelAndEveryParameterSource) {
   const auto all = tests();
-  for (const BondModel bond : {BondModel::brittle, BondModel::ductile, BondModel::deviatoric}) {
-    SphereScenario text = whipple_scenario(row(all, 192), kFullWhippleRules);
-    text.bond = bond;
-    text.calibrated = true;
-    const Scenario s = load(text);
-    EXPECT_EQ(s.model.bond, bond) << bond_model_name(bond);
-    EXPECT_TRUE(s.model.calibrated) << bond_model_name(bond);
-  }
+  for (const ParameterSource source :
+       {ParameterSource::automatic, ParameterSource::derived, ParameterSource::calibrated})
+    for (const BondModel bond : {BondModel::brittle, BondModel::ductile, BondModel::deviatoric}) {
+      SphereScenario text = whipple_scenario(row(all, 192), kFullWhippleRules);
+      text.bond = bond;
+      text.parameters = source;
+      const Scenario s = load(text);
+      EXPECT_EQ(s.model.bond, bond) << bond_model_name(bond);
+      EXPECT_EQ(s.model.parameters, source) << parameter_source_name(source);
+    }
 }
 
 TEST(WhippleScenario, QuickRulesAreCoarserAndCapTheWallAtTenDiameters) {
