@@ -9,7 +9,7 @@ namespace {
 // up = 0.5-3 km/s, momentum route); the measured residuals are in docs/materials.md.
 // The deviatoric factors (failure strain, hardening) from `hvisim calibrate MATERIAL
 // --bond deviatoric`, whose Hugoniot is the ductile set's to the digit.
-const std::array<CalibratedSet, 4> kSets{{
+const std::array<CalibratedSet, 5> kSets{{
     {"Al6061-T6", LatticeType::fcc, 0.6086, 10.0, 5.0, 1.195, 0.8339, -0.004792,
      "hvisim calibrate Al6061-T6 --bond ductile: Hugoniot c0 -0.2 %, s -2.1 % (0.5-3 km/s, misfit 0.31, "
      "rms 109 m/s); static K -39 %; tension yield -0.3 %, UTS -6 %, break strain -5 %; spall 0.31 GPa. "
@@ -30,6 +30,12 @@ const std::array<CalibratedSet, 4> kSets{{
     {"Al2017-T4", LatticeType::fcc, 0.5901, 12.0, 6.0, 1.0, std::nullopt, std::nullopt,
      "hvisim calibrate Al2017-T4 --bond ductile: Hugoniot c0 +0.7 % (no s known); static K -41 %; "
      "tension yield -0.4 %"},
+    // Calibrated with the brittle bond: at a 34 MPa yield the tension test's modulus window
+    // holds no record of the ductile bar (docs/materials.md), so the ductile and deviatoric
+    // bonds take the derived strains on this lattice. No Hugoniot slope known: c0 only.
+    {"Al1100-O", LatticeType::fcc, 0.5805, 12.0, 6.0, 1.0, std::nullopt, std::nullopt,
+     "hvisim calibrate Al1100-O --bond brittle: Hugoniot c0 -0.2 % (no s known); static K -42 %; "
+     "no ductile tension test (its yield is below the modulus window)"},
 }};
 
 }  // namespace

@@ -86,14 +86,14 @@ TEST(Cli, CalibratedParametersNeedAShippedSetForEveryMaterial) {
   const nlohmann::json d = nlohmann::json::parse(r.output);
   EXPECT_EQ(d["materials"][1]["material"], "Al6061-T6");
   EXPECT_EQ(d["materials"][1]["mie_n"].get<double>(), 10.0);  // the shipped set's exponents
-  r = run_hvisim("check " + scenario +
-                 " --set model.parameters=calibrated --set projectile.material=Al1100-O");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("no calibrated set for Al1100-O"), std::string::npos) << r.output;
+  r = run_hvisim("check " + scenario + " --set model.parameters=calibrated --set model.lattice=hcp");
+  EXPECT_EQ(r.exit_code, 2);  // the shipped sets are for fcc
+  EXPECT_NE(r.output.find("no calibrated set for Al2017-T4"), std::string::npos) << r.output;
 }
 
-// The default (parameters = "auto") takes each material's shipped set, the derivation for a
-// material without one, and says which in the JSON and the text.
+// The default (parameters = "auto") takes each material's shipped set, the derivation where
+// none ships (here: on hcp, as for a user material without [material.calibrated]), and says
+// which in the JSON and the text.
 TEST(Cli, DefaultParametersAreTheShippedSetsAndTheDerivationWhereNoneShips) {
   const std::string scenario = std::string(HVISIM_SOURCE_DIR) + "/examples/sphere_on_plate.toml";
   Result r = run_hvisim("check --json " + scenario);
@@ -104,13 +104,12 @@ TEST(Cli, DefaultParametersAreTheShippedSetsAndTheDerivationWhereNoneShips) {
   EXPECT_EQ(d["materials"][0]["parameters"], "calibrated");
   EXPECT_EQ(d["materials"][1]["parameters"], "calibrated");
   EXPECT_EQ(d["materials"][1]["mie_n"].get<double>(), 10.0);
-  r = run_hvisim("check --json " + scenario + " --set projectile.material=Al1100-O");
+  r = run_hvisim("check --json " + scenario + " --set model.lattice=hcp");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   d = nlohmann::json::parse(r.output);
-  EXPECT_EQ(d["materials"][0]["material"], "Al1100-O");
   EXPECT_EQ(d["materials"][0]["parameters"], "derived");
-  EXPECT_EQ(d["materials"][0]["mie_n"].get<double>(), 12.0);
-  EXPECT_EQ(d["materials"][1]["parameters"], "calibrated");
+  EXPECT_EQ(d["materials"][1]["parameters"], "derived");
+  EXPECT_EQ(d["materials"][1]["mie_n"].get<double>(), 12.0);
   r = run_hvisim("check " + scenario + " --set model.parameters=derived");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("repulsion 12-6  (derived)"), std::string::npos) << r.output;

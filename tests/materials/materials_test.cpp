@@ -244,16 +244,21 @@ TEST(ModelParameters, AutoTakesTheShippedSetWhereOneExistsAndTheDerivationElsewh
   EXPECT_EQ(automatic.stiffness_N_per_m, calibrated.stiffness_N_per_m);
   EXPECT_EQ(automatic.epsilon_J, calibrated.epsilon_J);
 
-  // No set for Al 1100-O: the derivation, without an error.
-  ASSERT_EQ(find_calibrated_set("Al1100-O", LatticeType::fcc), nullptr);
-  const MaterialProperties& al1100 = *find_material("Al1100-O");
-  const ParticleModel soft = derive_particle_model(al1100, spec);
-  EXPECT_FALSE(soft.from_calibrated_set);
-  EXPECT_EQ(soft.stiffness_N_per_m, derive_particle_model(al1100, derived_spec).stiffness_N_per_m);
-  // No set on hcp either.
+  // Every built-in material has an fcc set, so the default scene is calibrated throughout.
+  for (const MaterialProperties& m : builtin_materials()) {
+    EXPECT_NE(find_calibrated_set(m.name, LatticeType::fcc), nullptr) << m.name;
+    EXPECT_TRUE(derive_particle_model(m, spec).from_calibrated_set) << m.name;
+  }
+  // None on hcp: the derivation, without an error.
   ModelSpec hcp = spec;
   hcp.lattice = LatticeType::hcp;
-  EXPECT_FALSE(derive_particle_model(al6061, hcp).from_calibrated_set);
+  ASSERT_EQ(find_calibrated_set("Al6061-T6", LatticeType::hcp), nullptr);
+  ModelSpec hcp_derived = derived_spec;
+  hcp_derived.lattice = LatticeType::hcp;
+  const ParticleModel on_hcp = derive_particle_model(al6061, hcp);
+  EXPECT_FALSE(on_hcp.from_calibrated_set);
+  EXPECT_EQ(on_hcp.stiffness_N_per_m, derive_particle_model(al6061, hcp_derived).stiffness_N_per_m);
+  EXPECT_EQ(on_hcp.mie_n, 12.0);
 
   // A pair parameter in [model] turns the set off: its exponents under a user's k (or sigma,
   // the LJ length) would be a model nobody calibrated.
@@ -280,17 +285,18 @@ TEST(ModelParameters, CalibratedWithoutAShippedSetIsAClearError) {
   ModelSpec spec;
   spec.spacing_m = 1e-4;
   spec.parameters = ParameterSource::calibrated;
+  spec.lattice = LatticeType::hcp;  // the shipped sets are for fcc
   try {
     derive_particle_model(*find_material("Al1100-O"), spec);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("no calibrated set for Al1100-O"), std::string::npos) << message;
-    EXPECT_NE(message.find("Al6061-T6"), std::string::npos) << message;
+    EXPECT_NE(message.find("Al6061-T6 (fcc)"), std::string::npos) << message;  // the shipped sets
     EXPECT_NE(message.find("hvisim calibrate"), std::string::npos) << message;
   }
-  spec.lattice = LatticeType::hcp;
-  EXPECT_THROW(derive_particle_model(*find_material("Al6061-T6"), spec), std::invalid_argument);
+  spec.lattice = LatticeType::fcc;
+  EXPECT_TRUE(derive_particle_model(*find_material("Al1100-O"), spec).from_calibrated_set);
 }
 
 }  // namespace

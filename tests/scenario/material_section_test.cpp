@@ -178,6 +178,27 @@ TEST(UserMaterial, CalibratedSetOfAUserMaterialScalesTheModel) {
   }
 }
 
+// The default, parameters = "auto": a user material without [material.calibrated] is
+// derived, the built-in plate beside it takes its shipped set; with the table, its own.
+TEST(UserMaterial, AutoDerivesAUserMaterialWithoutASetAndCalibratesTheBuiltInBesideIt) {
+  const Scenario plain = load_scenario_string(with_titanium_projectile(), "test.toml");
+  ASSERT_EQ(plain.model.parameters, ParameterSource::automatic);
+  const MaterialProperties& ti = plain.materials[0].properties;
+  EXPECT_FALSE(derive_particle_model(ti, plain.model, plain.materials).from_calibrated_set);
+  const MaterialProperties& plate = *find_material(plain.plates[0].material);
+  EXPECT_TRUE(derive_particle_model(plate, plain.model, plain.materials).from_calibrated_set);
+
+  const Scenario with_set = load_scenario_string(
+      with_titanium_projectile(std::string(kTitanium) + "[material.calibrated]\nstiffness_factor = 0.5\n"),
+      "test.toml");
+  ModelSpec derived = with_set.model;
+  derived.parameters = ParameterSource::derived;
+  const ParticleModel own = derive_particle_model(ti, with_set.model, with_set.materials);
+  EXPECT_TRUE(own.from_calibrated_set);
+  EXPECT_DOUBLE_EQ(own.stiffness_N_per_m,
+                   0.5 * derive_particle_model(ti, derived, with_set.materials).stiffness_N_per_m);
+}
+
 // A set's deviatoric factors go to the deviatoric bond only; the ductile bond keeps its own.
 TEST(UserMaterial, DeviatoricFactorsOfACalibratedSetGoToTheDeviatoricBond) {
   const std::string text =
