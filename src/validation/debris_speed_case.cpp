@@ -67,11 +67,7 @@ void run_debris_speed_case(const ValidationContext& ctx, CaseReport& report) {
   const nlohmann::json a = read_analysis(outcomes[0].dir);
   const auto ratio = number_at(a, "debris_cloud/leading_edge_velocity_over_impact_speed");
   const auto leading = number_at(a, "debris_cloud/leading_edge_velocity_m_s");
-  const auto com_z = [&](const char* part) -> std::optional<double> {
-    if (!a.contains("debris_cloud") || !a["debris_cloud"].contains(part)) return std::nullopt;
-    const auto& v = a["debris_cloud"][part]["com_velocity_m_s"];
-    return v.is_array() && v.size() == 3 ? std::optional(v[2].get<double>()) : std::nullopt;
-  };
+  const auto com_z = [&](const char* part) { return cloud_velocity_along_shot_m_per_s(a, part); };
   const std::string conditions = fmt::format("t/D = {:.2f}, V = {:g} km/s, r0 = {} mm",
                                              kBumper_m / kDiameter_m, kSpeed_m_per_s / 1e3, spacing_m * 1e3);
   const std::string source =

@@ -1,5 +1,6 @@
 // Case resolution: examples/small_perforation.toml at several spacings, the bumper hole
-// diameter and the projectile's residual velocity at each, and their change between spacings.
+// diameter, the projectile material's velocity in the debris cloud and its largest piece's
+// residual velocity at each, and their change between spacings.
 #include "validation/cases.hpp"
 #include "validation/child_runs.hpp"
 #include "validation/format.hpp"
@@ -16,12 +17,20 @@ namespace hvisim::validation {
 namespace {
 
 constexpr double kConvergenceTolerance = 0.10;  // [ours] change between two spacings
+// A projectile whose largest piece holds less than this of its mass has shattered: that
+// piece is then one fragment among many, and its speed is not a quantity that converges.
+constexpr double kWholeProjectileFraction = 0.5;
+
+std::optional<double> largest_piece_fraction(const nlohmann::json& a) {
+  return number_at(a, "projectile/largest_fragment_mass_fraction");
+}
 
 struct Quantity {
   std::string label;
   std::function<std::optional<double>(const nlohmann::json&)> measure;
   double scale;
   std::string unit;
+  bool of_the_largest_piece = false;  // judged only while that piece is most of the projectile
 };
 
 }  // namespace
@@ -32,8 +41,10 @@ void run_resolution_case(const ValidationContext& ctx, CaseReport& report) {
       ctx.quick ? std::vector<double>{0.4e-3, 0.3e-3} : std::vector<double>{0.2e-3, 0.15e-3, 0.1e-3};
   report.description =
       "The engine's acceptance scene (a 3 mm Al 6061-T6 sphere through a 0.6 mm Al 6061-T6 plate at 5 km/s, "
-      "examples/small_perforation.toml) at several spacings: the bumper hole diameter and the projectile's "
-      "residual velocity at each, and their change from one spacing to the next. The model's parameters "
+      "examples/small_perforation.toml) at several spacings: the bumper hole diameter, the velocity of the "
+      "projectile material's centre of mass in the debris cloud and the residual velocity of the "
+      "projectile's "
+      "largest piece at each, and their change from one spacing to the next. The model's parameters "
       "scale with r0 so that a lattice experiment is the same at any spacing (docs/materials.md); an impact "
       "also depends on how many particles span the plate and the sphere, which this case measures.";
   std::string list;
@@ -55,8 +66,13 @@ void run_resolution_case(const ValidationContext& ctx, CaseReport& report) {
   const std::vector<Quantity> quantities{
       {"bumper hole diameter", [](const nlohmann::json& a) { return number_at(a, "bumper_hole/diameter_m"); },
        1e3, "mm"},
-      {"residual velocity", [](const nlohmann::json& a) { return residual_velocity_along_shot_m_per_s(a); },
-       1, "m/s"}};
+      {"projectile material's velocity in the cloud",
+       [](const nlohmann::json& a) { return cloud_velocity_along_shot_m_per_s(a, "projectile"); }, 1, "m/s"},
+      {"residual velocity of the largest piece",
+       [](const nlohmann::json& a) { return residual_velocity_along_shot_m_per_s(a); }, 1, "m/s", true},
+      {"largest projectile piece", largest_piece_fraction, 100, "% of its mass"}};
+  // The convergence rows: every quantity but the piece's mass fraction itself.
+  const std::size_t judged_quantities = quantities.size() - 1;
   std::vector<std::vector<std::optional<double>>> values(quantities.size());
   report.data["spacings_m"] = spacings_m;
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -84,10 +100,12 @@ void run_resolution_case(const ValidationContext& ctx, CaseReport& report) {
       if (std::filesystem::exists(f, error)) report.figures.push_back(f);
     }
   }
+  const std::vector<std::optional<double>>& piece_fraction = values.back();
   for (std::size_t q = 0; q < quantities.size(); ++q) {
     nlohmann::json series = nlohmann::json::array();
     for (const auto& v : values[q]) series.push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
     report.data[quantities[q].label] = series;
+    if (q >= judged_quantities) continue;
     for (std::size_t k = 1; k < spacings_m.size(); ++k) {
       const auto& coarse = values[q][k - 1];
       const auto& fine = values[q][k];
@@ -103,6 +121,16 @@ void run_resolution_case(const ValidationContext& ctx, CaseReport& report) {
         row.verdict = judge_relative(*fine, *coarse, kConvergenceTolerance);
         row.simulated_value = *fine;
         row.reference_value = *coarse;
+        const double whole = std::min(piece_fraction[k - 1].value_or(0.0), piece_fraction[k].value_or(0.0));
+        if (quantities[q].of_the_largest_piece && whole < kWholeProjectileFraction) {
+          row.verdict = Verdict::info;
+          row.tolerance = "- (the projectile shattered)";
+          row.note = fmt::format(
+              "the largest piece holds {:.1f} % and {:.1f} % of the projectile: one fragment among many, "
+              "whose "
+              "speed does not converge; the projectile material's velocity in the cloud is judged instead",
+              100 * piece_fraction[k - 1].value_or(0.0), 100 * piece_fraction[k].value_or(0.0));
+        }
       } else {
         row.simulated = "no result";
         row.verdict = Verdict::error;

@@ -45,14 +45,28 @@ std::optional<bool> rear_wall_failed(const nlohmann::json& analysis) {
   return failed;
 }
 
+namespace {
+
+// A velocity vector's component along the shot line (in the x-z plane at the obliquity).
+std::optional<double> along_shot(const nlohmann::json& analysis, const nlohmann::json& v) {
+  if (!v.is_array() || v.size() != 3) return std::nullopt;
+  const double t = number_at(analysis, "impact/obliquity_rad").value_or(0.0);
+  return v[0].get<double>() * std::sin(t) + v[2].get<double>() * std::cos(t);
+}
+
+}  // namespace
+
 std::optional<double> residual_velocity_along_shot_m_per_s(const nlohmann::json& analysis) {
-  const auto theta = number_at(analysis, "impact/obliquity_rad");
   if (!analysis.contains("projectile") || !analysis["projectile"].contains("residual_velocity_vector_m_s"))
     return std::nullopt;
-  const auto& v = analysis["projectile"]["residual_velocity_vector_m_s"];
-  if (!v.is_array() || v.size() != 3) return std::nullopt;
-  const double t = theta.value_or(0.0);
-  return v[0].get<double>() * std::sin(t) + v[2].get<double>() * std::cos(t);
+  return along_shot(analysis, analysis["projectile"]["residual_velocity_vector_m_s"]);
+}
+
+std::optional<double> cloud_velocity_along_shot_m_per_s(const nlohmann::json& analysis, const char* part) {
+  if (!analysis.contains("debris_cloud") || !analysis["debris_cloud"].contains(part) ||
+      !analysis["debris_cloud"][part].contains("com_velocity_m_s"))
+    return std::nullopt;
+  return along_shot(analysis, analysis["debris_cloud"][part]["com_velocity_m_s"]);
 }
 
 }  // namespace hvisim::validation

@@ -22,4 +22,8 @@ std::optional<bool> rear_wall_failed(const nlohmann::json& analysis);
 // The largest projectile fragment's velocity along the shot line (negative: it rebounds).
 std::optional<double> residual_velocity_along_shot_m_per_s(const nlohmann::json& analysis);
 
+// The centre-of-mass velocity along the shot line of the debris cloud's `part` ("all",
+// "projectile" or "bumper" material: analysis.json debris_cloud), whatever its fragments.
+std::optional<double> cloud_velocity_along_shot_m_per_s(const nlohmann::json& analysis, const char* part);
+
 }  // namespace hvisim::validation

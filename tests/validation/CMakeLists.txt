@@ -1,6 +1,6 @@
 hvisim_add_gtest(validation_tests
   SOURCES reference_data_test.cpp verdict_test.cpp whipple_scenario_test.cpp report_writer_test.cpp
-          single_wall_test.cpp
+          single_wall_test.cpp run_results_test.cpp
   LIBS hvisim_validation hvisim_scenario)
 
 # hvisim validate --quick end to end (about 2-3 minutes on 2 cores): every case present in
