@@ -13,7 +13,7 @@ const std::vector<CaseSpec>& validation_cases() {
       {"whipple_dev", "Development Whipple tests: rear-wall P/NP, next to the JSC equation",
        run_whipple_case},
       {"debris_speed", "Debris leading-edge speed behind a thin bumper near 7 km/s", run_debris_speed_case},
-      {"resolution", "Hole diameter and residual velocity at several spacings", run_resolution_case},
+      {"resolution", "Hole diameter and projectile velocities at several spacings", run_resolution_case},
   };
   return cases;
 }

@@ -44,8 +44,9 @@ void run_debris_speed_case(const ValidationContext& ctx, CaseReport& report) {
       "against the literature statement on the speed of the debris that strikes the second sheet. The "
       "leading edge is what strikes a rear wall first.";
   report.conditions = {
-      fmt::format("bumper width {:.1f} mm ({} d), free edges; default (derived) model, brittle bonds",
-                  width_m * 1e3, ctx.quick ? 4 : 6),
+      fmt::format(
+          "bumper width {:.1f} mm ({} d), free edges; default model (the calibrated set), brittle bonds",
+          width_m * 1e3, ctx.quick ? 4 : 6),
       fmt::format("spacing r0 = {} mm: {} FCC layers through the bumper, {:.0f} particles across the sphere",
                   spacing_m * 1e3, fcc_layers(kBumper_m, spacing_m), kDiameter_m / spacing_m),
       fmt::format("measured {} us after first contact", kEndTime_s * 1e6)};

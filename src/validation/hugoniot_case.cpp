@@ -41,8 +41,9 @@ void run_hugoniot_case(const ValidationContext& ctx, CaseReport& report) {
       "Symmetric flyer-plate impacts on the particle lattice (virtual experiment 2, docs/materials.md): "
       "the shock speed Us at a few particle speeds up, and the line Us = c0 + s up fitted through them, "
       "against the material's Hugoniot. The calibrated sets were fitted to these lines over 0.5-3 km/s, so "
-      "this case checks that the shipped sets still give them; the derived model (the default, k from the "
-      "static bulk modulus, LJ 12-6) is expected to be too stiff: its weak shocks run at the lattice's "
+      "this case checks that the shipped sets still give them (they are the default); the derived model "
+      "(parameters = \"derived\": k from the static bulk modulus, LJ 12-6) is expected to be too stiff: its "
+      "weak shocks run at the lattice's "
       "longitudinal speed.";
   std::string up_list;
   for (const double up : ups) up_list += (up_list.empty() ? "" : ", ") + fmt::format("{:g}", up / 1e3);

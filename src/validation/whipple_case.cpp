@@ -61,7 +61,7 @@ void run_whipple_case(const ValidationContext& ctx, CaseReport& report) {
   report.conditions = {
       fmt::format("{} of the {} tests in {}", tests.size(), all.size(), file.filename().string()),
       "materials: AA2017-T4 -> Al2017-T4, AA6061-T6 -> Al6061-T6, AA2024-T3 -> Al2024-T3, AA99.9% (pure "
-      "aluminium) -> Al1100-O, the closest built-in; default (derived) model, brittle bonds",
+      "aluminium) -> Al1100-O, the closest built-in; default model (the calibrated sets), brittle bonds",
       "bumper width 6 d; rear wall 2 (S tan 30 deg + 2 d), the footprint of a 30 deg cloud plus two "
       "diameters, "
       "capped at " +
