@@ -73,15 +73,17 @@ double lattice_volume_per_particle_m3(LatticeType lattice, double spacing_m);
 //   cavitation_strain = sigma_spall / (3 K)  (uniaxial strain after yield: sigma_zz = 3 K e
 //   of the inclined bonds; sigma_spall: the material's spall strength, measured or Grady's
 //   energy limit sqrt(2 rho c0^2 Y eps_c), materials/spall_strength.hpp)
-// With [model] parameters = "calibrated", and with "auto" (the default) where the material
-// has a set and [model] gives none of stiffness, epsilon, sigma, mie_n and mie_m, the
-// calibrated set of the material scales k and sets the exponents first: a user material's own set
-// ([material.calibrated], looked up in user_materials), else the shipped one (materials/calibrated_sets.hpp);
-// the ductile strains then use the lattice's own K = 2 sqrt2 k / (3 r0) in place of K, and a deviatoric bond
-// takes the set's deviatoric failure-strain factor and hardening where it has them. "auto" without a set, or
-// with one of those pair overrides, is "derived": the set is fitted as a whole, and its exponents under a
-// user's k (or sigma, an LJ 12-6 length) would be a model nobody calibrated. Then every override of the
-// scenario's [model] table replaces its derived value.
+// With [model] parameters = "calibrated", and with "auto" (the default) where the
+// material has a set and [model] gives none of stiffness, epsilon, sigma, mie_n and
+// mie_m, the calibrated set of the material scales k and sets the exponents first: a
+// user material's own set ([material.calibrated], looked up in user_materials), else
+// the shipped one (materials/calibrated_sets.hpp); the ductile strains then use the
+// lattice's own K = 2 sqrt2 k / (3 r0) in place of K, and a deviatoric bond takes the
+// set's deviatoric failure-strain factor and hardening where it has them.
+// "auto" without a set, or with one of those pair overrides, is "derived": the set is
+// fitted as a whole, and its exponents under a user's k (or sigma, an LJ 12-6 length)
+// would be a model nobody calibrated.
+// Then every override of the scenario's [model] table replaces its derived value.
 ParticleModel derive_particle_model(const MaterialProperties& material, const ModelSpec& model,
                                     std::span<const UserMaterial> user_materials = {});
 
