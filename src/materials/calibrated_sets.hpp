@@ -1,7 +1,8 @@
 // The calibrated parameter sets that ship with hvisim (docs/materials.md,
 // "Calibrated sets"): the output of `hvisim calibrate`, stored in the form that
 // holds at any spacing, a factor on the derived stiffness and the repulsive
-// exponents. A scenario takes them with [model] parameters = "calibrated".
+// exponents. A scenario takes them by default ([model] parameters = "auto"), or
+// requires them with parameters = "calibrated" (materials/model_parameters.hpp).
 #pragma once
 
 #include "scenario/scenario_enums.hpp"
